@@ -1,0 +1,63 @@
+# hvacsim: set-up and everyday commands.
+#   make install   virtual environment in .venv, Python packages, system packages, PyNumero build
+#   make test      the test suite
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+APT_PACKAGES := libamplsolver-dev cmake g++ make
+PYNUMERO_LIB := $(VENV)/lib/libpynumero_ASL.so
+
+.PHONY: install system-packages venv pynumero test lint format clean-build check-solver
+
+install: system-packages venv pynumero check-solver
+
+system-packages:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -z "$$missing" ]; then echo "system packages: present"; \
+	elif [ "$$(id -u)" = "0" ]; then \
+	  echo "installing system packages: $$missing"; \
+	  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing; \
+	else \
+	  echo "hvacsim needs these Debian packages; run as root:"; \
+	  echo "  apt-get update && apt-get install -y --no-install-recommends $$missing"; exit 1; \
+	fi
+
+venv:
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[dev]'
+
+# PyNumero's ASL interface, built from the sources that the installed Pyomo ships,
+# against Debian's AMPL solver library; installed inside the virtual environment.
+pynumero: $(PYNUMERO_LIB)
+
+$(PYNUMERO_LIB): venv
+	@set -e; \
+	src=$$($(PY) -c 'import os, pyomo.contrib.pynumero as p; print(os.path.join(os.path.dirname(p.__file__), "src"))'); \
+	asl_lib=$$(ls /usr/lib/*/libamplsolver.so /usr/lib/libamplsolver.so 2>/dev/null | head -1); \
+	test -n "$$asl_lib" || { echo "libamplsolver.so not found (Debian package libamplsolver-dev)"; exit 1; }; \
+	build=$$(mktemp -d); \
+	cmake -S "$$src" -B "$$build" -DASL_INCLUDE_DIR=/usr/include/ampl-netlib-solvers \
+	  -DASL_LIBRARY="$$asl_lib" -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX="$$build/prefix" > "$$build/cmake.log" \
+	  && cmake --build "$$build" -j2 >> "$$build/cmake.log" && cmake --install "$$build" >> "$$build/cmake.log" \
+	  || { cat "$$build/cmake.log"; exit 1; }; \
+	install -m 755 "$$build/prefix/lib/libpynumero_ASL.so" $(PYNUMERO_LIB); \
+	rm -rf "$$build"; echo "built $(PYNUMERO_LIB)"
+
+check-solver:
+	$(VENV)/bin/hvacsim doctor
+
+test:
+	$(PY) -m pytest -q
+
+lint:
+	$(VENV)/bin/ruff check hvacsim tests
+	$(VENV)/bin/ruff format --check hvacsim tests
+
+format:
+	$(VENV)/bin/ruff format hvacsim tests
+	$(VENV)/bin/ruff check --fix hvacsim tests
+
+clean-build:
+	rm -f $(PYNUMERO_LIB)

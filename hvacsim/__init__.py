@@ -1,0 +1,3 @@
+"""hvacsim: nonlinear economic MPC of building HVAC with battery, PV and loads."""
+
+__version__ = "0.1.0"

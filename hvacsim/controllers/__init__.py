@@ -1,0 +1,1 @@
+"""Controllers: each maps (measured state, forecast) to the control of the step."""

@@ -1,0 +1,140 @@
+"""Nonlinear economic MPC in a receding (or shrinking) horizon.
+
+Each step: load the measured state and forecast into the model built once, warm
+start from the previous plan shifted by one step, solve with Ipopt, apply the
+first control. A solve that does not end optimal (or at Ipopt's acceptable level)
+is never used: the step falls back to the previous plan shifted by one step, or,
+without one, to the safe rule of :func:`safe_rule`; the status says which.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hvacsim.mpc import model as mpc_model
+from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.mpc.solver import IpoptSolver, SolveResult
+from hvacsim.physics import hvac
+from hvacsim.plant import Control, PlantState
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Decision:
+    control: Control
+    plan: Plan | None  # the solve's plan (None when it fell back)
+    status: str  # 'optimal', 'acceptable', 'fallback-shifted-plan: …', 'fallback-safe-rule: …'
+    iterations: int | None
+    objective: float
+    solve_time_s: float  # wall time of the whole controller step [s]
+    solver_time_s: float  # wall time of the solver call alone [s]
+
+    @property
+    def failed(self) -> bool:
+        return self.status.startswith("fallback")
+
+
+def safe_rule(st: Structure, state: PlantState, data: StepData) -> Control:
+    """The rule used when no plan is at hand: battery idle; in each zone whose room is
+    above the next step's upper comfort limit, full flow, otherwise minimum flow; flows
+    scaled down together if the forecast HVAC power would exceed its maximum."""
+    rooms = state.temps_c[st.thermal.zone_index]
+    hot = ~np.isnan(data.temp_max_c[0]) & (rooms > np.nan_to_num(data.temp_max_c[0], nan=np.inf))
+    flow = np.where(hot, st.flow_max_kg_s, st.flow_min_kg_s)
+    t_out = data.disturbances[0, 0]
+
+    def power(scale: float) -> float:
+        f = st.flow_min_kg_s + scale * (flow - st.flow_min_kg_s)
+        fan = np.sum(hvac.fan_power_kw(f, st.fan_rated_power_w, st.fan_rated_flow_kg_s))
+        chil = hvac.chiller_power_kw(
+            f, rooms, t_out, st.supply_air_temp_c, st.cp_air_j_per_kg_k, st.cop, st.return_ratio
+        )
+        return fan + chil - st.hvac_power_max_kw
+
+    if hot.any() and power(1.0) > 0 and power(0.0) < 0:
+        s = brentq(power, 0.0, 1.0, xtol=1e-9)
+        flow = st.flow_min_kg_s + s * (flow - st.flow_min_kg_s)
+        log.info("safe rule: flows scaled to %.3f of full to respect hvac_power_max_kw", s)
+    return Control(flow_kg_s=flow, battery_power_kw=0.0)
+
+
+class NLEMPC:
+    """The nonlinear economic MPC controller."""
+
+    def __init__(self, structure: Structure, solver: IpoptSolver, warm_start: bool = True) -> None:
+        self.base = structure
+        self.solver = solver
+        self.warm_start = warm_start
+        self._models: dict[int, tuple[Structure, object]] = {}
+        self._previous: Plan | None = None  # last plan actually followed
+
+    def _model_for(self, horizon: int):
+        if horizon not in self._models:
+            st = self.base.with_horizon(horizon)
+            self._models.clear()  # shrinking horizons never come back to a length
+            self._models[horizon] = (st, mpc_model.build_model(st))
+        return self._models[horizon]
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        st, mdl = self._model_for(data.horizon_steps)
+        mpc_model.load_data(mdl, st, data)
+        guess = None
+        if self.warm_start and self._previous is not None:
+            guess = _fit(self._previous.shifted(1), data.horizon_steps)
+        mpc_model.initialize(mdl, st, data, guess)
+        result: SolveResult = self.solver.solve(mdl)
+        if result.usable:
+            plan = mpc_model.extract_plan(mdl, st)
+            self._previous = plan
+            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            status, objective = result.status, plan.objective
+        else:
+            plan, objective = None, float("nan")
+            if self._previous is not None and len(self._previous.battery_power_kw) > 1:
+                self._previous = self._previous.shifted(1)
+                p = self._previous
+                control = Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
+                status = f"fallback-shifted-plan: {result.status}"
+            else:
+                self._previous = None
+                control = safe_rule(st, state, data)
+                status = f"fallback-safe-rule: {result.status}"
+            log.warning("solve ended %s (%s); %s", result.status, result.message, status)
+        return Decision(
+            control=control,
+            plan=plan,
+            status=status,
+            iterations=result.iterations,
+            objective=objective,
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=result.wall_time_s,
+        )
+
+
+def _fit(plan: Plan, horizon: int) -> Plan:
+    """Trim (shrinking horizon) a plan to ``horizon`` steps."""
+    w = len(plan.battery_power_kw)
+    if w == horizon:
+        return plan
+    if w < horizon:
+        raise ValueError("a plan cannot be lengthened")
+    return Plan(
+        temps_c=plan.temps_c[: horizon + 1],
+        soc=plan.soc[: horizon + 1],
+        flow_kg_s=plan.flow_kg_s[:horizon],
+        battery_power_kw=plan.battery_power_kw[:horizon],
+        fan_power_kw=plan.fan_power_kw[:horizon],
+        chiller_power_kw=plan.chiller_power_kw[:horizon],
+        hvac_power_kw=plan.hvac_power_kw[:horizon],
+        grid_power_kw=plan.grid_power_kw[:horizon],
+        pv_curtailed_kw=plan.pv_curtailed_kw[:horizon],
+        slack_k=plan.slack_k[: horizon + 1],
+        objective=plan.objective,
+    )

@@ -1,0 +1,58 @@
+"""Domain errors. Each names the file, the key path and what was expected."""
+
+from __future__ import annotations
+
+
+class HvacsimError(Exception):
+    """Base class of the errors that the command line reports without a traceback."""
+
+
+class ScenarioError(HvacsimError, ValueError):
+    """A scenario (or a file it refers to) is malformed or inconsistent.
+
+    Parameters
+    ----------
+    message:
+        What was expected and what was found.
+    file:
+        The file at fault, if known.
+    key:
+        Dotted key path inside the scenario, if known (e.g. ``battery.soc_min``).
+    line:
+        1-based line of the key in ``file``, where the loader knows it.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        key: str | None = None,
+        line: int | None = None,
+    ) -> None:
+        self.message = message
+        self.file = file
+        self.key = key
+        self.line = line
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        where = []
+        if self.file:
+            where.append(f"{self.file}" + (f":{self.line}" if self.line else ""))
+        if self.key:
+            where.append(f"key '{self.key}'")
+        prefix = ", ".join(where)
+        return f"{prefix}: {self.message}" if prefix else self.message
+
+
+class DataError(ScenarioError):
+    """A time-series file that a scenario refers to is malformed."""
+
+
+class OutputExistsError(HvacsimError, FileExistsError):
+    """The output folder already holds a run and overwriting was not asked for."""
+
+
+class SolverUnavailableError(HvacsimError, RuntimeError):
+    """The configured solver cannot be loaded on this machine."""

@@ -1,0 +1,84 @@
+"""The optimisation problem of one step as plain JSON, for checking it in other tools."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from hvacsim.profiles import DISTURBANCE_COLUMNS
+from hvacsim.scenario import Scenario
+from hvacsim.simulate import ClosedLoop
+
+
+def _rows(a: np.ndarray) -> list:
+    return [[None if np.isnan(v) else float(v) for v in row] for row in np.atleast_2d(a)]
+
+
+def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
+    """The problem solved at ``step`` (the closed loop is simulated up to it first).
+
+    Row k of d_forecast, price_per_kwh, load_kw and pv_kw is step t+k; row k of
+    temp_min_c/temp_max_c is the band (as the controller applies it, after the
+    comfort margin) on the predicted room temperature at step t+k+1; null = no limit.
+    """
+    n = scenario.time.n_steps
+    if not 0 <= step < n:
+        raise ValueError(f"--step must lie in 0 … {n - 1}, found {step}")
+    loop = ClosedLoop(scenario)
+    while loop.k < step:
+        loop.advance()
+    data = loop.forecast()
+    decision = loop.controller.step(loop.state, data)
+    st = loop.structure
+    th = st.thermal
+    bat = st.battery
+    return {
+        "scenario": scenario.name,
+        "step": step,
+        "time": loop.profiles.index[step].isoformat(),
+        "dt_s": th.dt_s,
+        "horizon_steps": data.horizon_steps,
+        "node_names": list(th.node_names),
+        "zone_names": list(th.zone_names),
+        "A": th.a.tolist(),
+        "B": th.b.tolist(),
+        "C": th.c.tolist(),
+        "E": th.e.tolist(),
+        "x0": data.x0.tolist(),
+        "supply_air_temp_c": st.supply_air_temp_c.tolist(),
+        "disturbance_names": list(DISTURBANCE_COLUMNS),
+        "d_forecast": data.disturbances.tolist(),
+        "price_per_kwh": data.price_per_kwh.tolist(),
+        "load_kw": data.load_kw.tolist(),
+        "pv_kw": data.pv_kw.tolist(),
+        "temp_min_c": _rows(data.temp_min_c),
+        "temp_max_c": _rows(data.temp_max_c),
+        "flow_min_kg_s": st.flow_min_kg_s.tolist(),
+        "flow_max_kg_s": st.flow_max_kg_s.tolist(),
+        "fan_rated_power_w": st.fan_rated_power_w.tolist(),
+        "fan_rated_flow_kg_s": st.fan_rated_flow_kg_s.tolist(),
+        "cp_air_j_per_kg_k": st.cp_air_j_per_kg_k,
+        "cop": st.cop,
+        "return_ratio": st.return_ratio,
+        "hvac_power_max_kw": st.hvac_power_max_kw,
+        "battery": None
+        if bat is None
+        else {
+            "model": bat.model,
+            "capacity_kwh": bat.capacity_kwh,
+            "soc_min": bat.soc_min,
+            "soc_max": bat.soc_max,
+            "charge_max_kw": bat.charge_max_kw,
+            "discharge_max_kw": bat.discharge_max_kw,
+            "efficiency": bat.efficiency,
+            "charge_efficiency": bat.charge_efficiency,
+            "discharge_efficiency": bat.discharge_efficiency,
+            "decay_per_step": bat.decay_per_step,
+            "soc0": data.soc0,
+        },
+        "pv_curtailment_allowed": True,
+        "comfort_penalty_per_kh": st.comfort_penalty_per_kh,
+        "solver_status": decision.status,
+        "objective_value": decision.objective if not decision.failed else None,
+    }

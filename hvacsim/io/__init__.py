@@ -1,0 +1,1 @@
+"""Input and output at the edges: time-series readers and result writers."""

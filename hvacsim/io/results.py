@@ -1,0 +1,210 @@
+"""Result files of a run: trace.csv (streamed), plan.csv, kpis.json, scenario.resolved.yaml.
+
+Column names are stable: other tools and the tests read them (docs/glossary.md).
+Every file but the streamed trace is written atomically (temporary file + rename).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from hvacsim.errors import OutputExistsError
+from hvacsim.mpc.problem import Plan, StepData
+
+TRACE = "trace.csv"
+PLAN = "plan.csv"
+KPIS = "kpis.json"
+RESOLVED = "scenario.resolved.yaml"
+LOG = "run.log"
+FIGURES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
+OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, LOG, *FIGURES)
+
+
+def prepare_out_dir(path: Path, force: bool) -> Path:
+    """Create the output folder; refuse to overwrite a previous run unless ``force``.
+
+    With ``force`` only hvacsim's own output files are removed; anything else a user
+    put in the folder is left alone.
+    """
+    path = Path(path)
+    existing = [f for f in OUTPUT_FILES if (path / f).exists()]
+    if existing and not force:
+        raise OutputExistsError(
+            f"{path} already holds a run ({', '.join(existing)}); use --force to overwrite "
+            "it or --out to pick another folder"
+        )
+    if path.exists() and not path.is_dir():
+        raise OutputExistsError(f"{path} exists and is not a folder")
+    path.mkdir(parents=True, exist_ok=True)
+    for f in existing:
+        (path / f).unlink()
+    return path
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write text to ``path`` through a temporary file in the same folder and a rename."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
+    """The columns of trace.csv, in order."""
+    return [
+        "time",
+        "step",
+        "occupied",
+        "temp_min_c",
+        "temp_max_c",
+        "outdoor_temp_c",
+        "solar_w_m2",
+        "internal_gain_w",
+        "outdoor_temp_c_forecast",
+        "solar_w_m2_forecast",
+        "internal_gain_w_forecast",
+        *[f"temp_{n}_c" for n in node_names],
+        *[f"flow_{z}_kg_s" for z in zone_names],
+        "fan_power_kw",
+        "chiller_power_kw",
+        "hvac_power_kw",
+        "load_kw",
+        "load_kw_forecast",
+        "pv_kw",
+        "pv_kw_forecast",
+        "battery_power_kw",
+        "soc",
+        "grid_power_kw",
+        "pv_curtailed_kw",
+        "price_per_kwh",
+        "cost",
+        *[f"comfort_violation_{z}_k" for z in zone_names],
+        "objective",
+        "solve_time_s",
+        "solver_time_s",
+        "solver_status",
+        "iterations",
+    ]
+
+
+def _fmt(v: Any) -> Any:
+    if v is None:
+        return ""
+    if isinstance(v, float | np.floating):
+        return "" if math.isnan(v) else repr(float(v))
+    if isinstance(v, bool | np.bool_):
+        return int(v)
+    return v
+
+
+class TraceWriter:
+    """Streams trace.csv one row per step, flushed so an interrupted run keeps its rows."""
+
+    def __init__(self, path: Path, columns: list[str]) -> None:
+        self.columns = columns
+        self._fh = open(path, "w", encoding="utf-8", newline="")  # noqa: SIM115
+        self._csv = csv.DictWriter(self._fh, fieldnames=columns)
+        self._csv.writeheader()
+        self._fh.flush()
+
+    def append(self, row: dict[str, Any]) -> None:
+        self._csv.writerow({k: _fmt(row[k]) for k in self.columns})
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+
+    def close(self) -> None:
+        self._fh.close()
+
+    def __enter__(self) -> TraceWriter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def plan_frame(
+    plan: Plan,
+    data: StepData,
+    index: pd.DatetimeIndex,
+    node_names: list[str],
+    zone_names: list[str],
+    dt_h: float,
+) -> pd.DataFrame:
+    """The first solve's open-loop plan as a table: rows for steps 0…W.
+
+    Row j holds the predicted states at step j and the planned controls and powers
+    of step j (empty in the last row, which only closes the window's states).
+    ``comfort_violation_<zone>_k`` is the plan's slack; ``temp_min_c``/``temp_max_c``
+    the band applied to that row's predicted temperature.
+    """
+    W = data.horizon_steps
+    nan_w = np.full(1, np.nan)
+
+    def ext(a: np.ndarray) -> np.ndarray:
+        return np.concatenate([np.asarray(a, dtype=float), nan_w])
+
+    df = pd.DataFrame({"time": [t.isoformat() for t in index[: W + 1]], "step": np.arange(W + 1)})
+    df["temp_min_c"] = np.concatenate([nan_w, data.temp_min_c[:, 0]])
+    df["temp_max_c"] = np.concatenate([nan_w, data.temp_max_c[:, 0]])
+    for e, name in enumerate(("outdoor_temp_c", "solar_w_m2", "internal_gain_w")):
+        df[f"{name}_forecast"] = ext(data.disturbances[:, e])
+    for i, n in enumerate(node_names):
+        df[f"temp_{n}_c"] = plan.temps_c[:, i]
+    for z, name in enumerate(zone_names):
+        df[f"flow_{name}_kg_s"] = ext(plan.flow_kg_s[:, z])
+    df["fan_power_kw"] = ext(plan.fan_power_kw)
+    df["chiller_power_kw"] = ext(plan.chiller_power_kw)
+    df["hvac_power_kw"] = ext(plan.hvac_power_kw)
+    df["load_kw"] = ext(data.load_kw)
+    df["pv_kw"] = ext(data.pv_kw)
+    df["battery_power_kw"] = ext(plan.battery_power_kw)
+    df["soc"] = plan.soc
+    df["grid_power_kw"] = ext(plan.grid_power_kw)
+    df["pv_curtailed_kw"] = ext(plan.pv_curtailed_kw)
+    df["price_per_kwh"] = ext(data.price_per_kwh)
+    df["cost"] = ext(data.price_per_kwh * plan.grid_power_kw * dt_h)
+    for z, name in enumerate(zone_names):
+        df[f"comfort_violation_{name}_k"] = plan.slack_k[:, z]
+    return df
+
+
+def write_json(path: Path, obj: Any) -> None:
+    """Write JSON atomically; NaN (not a JSON value) is written as null."""
+    write_atomic(path, json.dumps(_clean(obj), indent=2, allow_nan=False) + "\n")
+
+
+def _clean(o: Any) -> Any:
+    if isinstance(o, dict):
+        return {str(k): _clean(v) for k, v in o.items()}
+    if isinstance(o, list | tuple):
+        return [_clean(v) for v in o]
+    if isinstance(o, np.ndarray):
+        return _clean(o.tolist())
+    if isinstance(o, np.generic):
+        o = o.item()
+    if isinstance(o, float) and not math.isfinite(o):
+        return None
+    return o
+
+
+def read_trace(path: Path) -> pd.DataFrame:
+    """trace.csv as a DataFrame with a time-zone-aware ``time`` column."""
+    df = pd.read_csv(path)
+    df["time"] = pd.to_datetime(df["time"], format="ISO8601", utc=True)
+    return df

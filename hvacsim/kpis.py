@@ -1,0 +1,55 @@
+"""Key performance indicators of a run, computed from its trace."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+
+def _stats(values: pd.Series) -> dict[str, float]:
+    v = values.dropna().to_numpy(float)
+    if len(v) == 0:
+        return {"total": 0.0, "median": float("nan"), "p95": float("nan"), "max": float("nan")}
+    return {
+        "total": float(v.sum()),
+        "median": float(np.median(v)),
+        "p95": float(np.percentile(v, 95)),
+        "max": float(v.max()),
+    }
+
+
+def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dict[str, Any]:
+    """KPIs of a trace with one row per step of ``dt_h`` hours.
+
+    thermal_discomfort_kh is BOPTEST's: the integral over occupied time of the
+    room temperature's distance outside the comfort band, summed over zones [K·h].
+    """
+    occ = trace["occupied"].astype(bool).to_numpy()
+    viol = sum(trace[f"comfort_violation_{z}_k"].to_numpy(float) for z in zone_names)
+    status = trace["solver_status"].astype(str)
+    iters = pd.to_numeric(trace["iterations"], errors="coerce").dropna()
+    used_pv = trace["pv_kw"] - trace["pv_curtailed_kw"]
+    bat = trace["battery_power_kw"]
+    return {
+        "steps": int(len(trace)),
+        "total_cost": float(trace["cost"].sum()),
+        "energy_purchased_kwh": float(trace["grid_power_kw"].sum() * dt_h),
+        "hvac_energy_kwh": float(trace["hvac_power_kw"].sum() * dt_h),
+        "load_energy_kwh": float(trace["load_kw"].sum() * dt_h),
+        "pv_energy_used_kwh": float(used_pv.sum() * dt_h),
+        "pv_curtailed_kwh": float(trace["pv_curtailed_kw"].sum() * dt_h),
+        "battery_charged_kwh": float(bat.clip(lower=0).sum() * dt_h),
+        "battery_discharged_kwh": float((-bat).clip(lower=0).sum() * dt_h),
+        "peak_grid_power_kw": float(trace["grid_power_kw"].max()),
+        "thermal_discomfort_kh": float(np.sum(viol[occ]) * dt_h),
+        "max_comfort_violation_k": float(np.max(viol[occ])) if occ.any() else 0.0,
+        "solver_failures": int(status.str.startswith("fallback").sum()),
+        "solver_acceptable": int((status == "acceptable").sum()),
+        "solve_time_s": _stats(trace["solve_time_s"]),
+        "iterations": {
+            "median": float(iters.median()) if len(iters) else float("nan"),
+            "max": int(iters.max()) if len(iters) else 0,
+        },
+    }

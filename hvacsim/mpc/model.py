@@ -1,0 +1,283 @@
+"""The NL-EMPC as a Pyomo model: built once per run, data loaded each step.
+
+Decision variables over the window k = 0…W−1 (states j = 0…W):
+node temperatures x[j, i], supply-air flows u[k, z], battery power (net ``pb`` for
+model "paper", ``pch``/``pdis`` for "split"), SOC soc[j], curtailed PV, purchased
+grid power, comfort slack s[j, z] ≥ 0. The dynamics keep the bilinear term
+u∘(T_s − y) and the cubic fan power: the program is solved as an NLP.
+
+Objective: Σ_k price_k · P_T,k · τ_h + penalty · τ_h · Σ_{j ≥ 1, z} s[j, z].
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pyomo.environ as pyo
+
+from hvacsim.mpc.problem import Plan, StepData, Structure
+
+T_OUT, SOLAR, GAIN = 0, 1, 2
+
+
+def build_model(st: Structure) -> pyo.ConcreteModel:
+    """Build the model's structure; data enter through mutable parameters."""
+    th = st.thermal
+    n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+    room = th.zone_index
+    A, B, E = th.a, th.b, th.e
+    dt_h = st.dt_h
+    mdl = pyo.ConcreteModel(name="nl_empc")
+    mdl.K = pyo.RangeSet(0, W - 1)
+    mdl.J = pyo.RangeSet(0, W)
+    mdl.J1 = pyo.RangeSet(1, W)
+    mdl.N = pyo.RangeSet(0, n - 1)
+    mdl.Z = pyo.RangeSet(0, m - 1)
+    mdl.D = pyo.RangeSet(0, 2)
+
+    # ---- data (mutable parameters)
+    mdl.x0 = pyo.Param(mdl.N, mutable=True, initialize=20.0)
+    mdl.d = pyo.Param(mdl.K, mdl.D, mutable=True, initialize=0.0)
+    mdl.price = pyo.Param(mdl.K, mutable=True, initialize=0.0)
+    mdl.pload = pyo.Param(mdl.K, mutable=True, initialize=0.0)
+    mdl.pv = pyo.Param(mdl.K, mutable=True, initialize=0.0)
+    mdl.tmin = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
+    mdl.tmax = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
+    mdl.wmin = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)  # 1 = band active
+    mdl.wmax = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
+
+    # ---- variables
+    umin, umax = st.flow_min_kg_s, st.flow_max_kg_s
+    mdl.x = pyo.Var(mdl.J, mdl.N, initialize=20.0)
+    mdl.u = pyo.Var(mdl.K, mdl.Z, bounds=lambda _, k, z: (umin[z], umax[z]))
+    mdl.s = pyo.Var(mdl.J1, mdl.Z, bounds=(0.0, None), initialize=0.0)
+    mdl.pgrid = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
+    mdl.pcurt = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
+
+    @mdl.Constraint(mdl.N)
+    def initial_state(b, i):
+        return b.x[0, i] == b.x0[i]
+
+    def v(b, k, z):  # u ∘ (T_s − y): the bilinear term
+        return b.u[k, z] * (st.supply_air_temp_c[z] - b.x[k, room[z]])
+
+    @mdl.Constraint(mdl.K, mdl.N)
+    def dynamics(b, k, i):
+        return b.x[k + 1, i] == (
+            sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
+            + sum(B[i, z] * v(b, k, z) for z in range(m) if B[i, z] != 0.0)
+            + sum(E[i, e] * b.d[k, e] for e in range(3) if E[i, e] != 0.0)
+        )
+
+    ca_cop_kw = st.cp_air_j_per_kg_k / st.cop / 1000.0
+    dp = st.return_ratio
+
+    @mdl.Expression(mdl.K)
+    def chiller(b, k):
+        return ca_cop_kw * sum(
+            b.u[k, z]
+            * (dp * b.x[k, room[z]] + (1.0 - dp) * b.d[k, T_OUT] - st.supply_air_temp_c[z])
+            for z in range(m)
+        )
+
+    @mdl.Expression(mdl.K)
+    def fan(b, k):
+        return sum(
+            st.fan_rated_power_w[z] / 1000.0 * (b.u[k, z] / st.fan_rated_flow_kg_s[z]) ** 3
+            for z in range(m)
+        )
+
+    @mdl.Expression(mdl.K)
+    def hvac(b, k):
+        return b.chiller[k] + b.fan[k]
+
+    @mdl.Constraint(mdl.K)
+    def hvac_limits(b, k):
+        return pyo.inequality(0.0, b.hvac[k], st.hvac_power_max_kw)
+
+    # ---- battery
+    bat = st.battery
+    if bat is not None:
+        mdl.soc0 = pyo.Param(mutable=True, initialize=bat.soc_min)
+        # SOC bounds on the predicted states only: the measured SOC is what it is
+        mdl.soc = pyo.Var(
+            mdl.J,
+            bounds=lambda _, j: (bat.soc_min, bat.soc_max) if j > 0 else (None, None),
+            initialize=bat.soc_min,
+        )
+        keep = 1.0 - bat.decay_per_step
+        if bat.model == "paper":
+            mdl.pb = pyo.Var(
+                mdl.K, bounds=(-bat.discharge_max_kw, bat.charge_max_kw), initialize=0.0
+            )
+
+            @mdl.Expression(mdl.K)
+            def pbat(b, k):
+                return b.pb[k]
+
+            @mdl.Constraint(mdl.K)
+            def soc_dynamics(b, k):
+                return (
+                    b.soc[k + 1]
+                    == keep * b.soc[k] + bat.efficiency * b.pb[k] * dt_h / bat.capacity_kwh
+                )
+
+        else:
+            mdl.pch = pyo.Var(mdl.K, bounds=(0.0, bat.charge_max_kw), initialize=0.0)
+            mdl.pdis = pyo.Var(mdl.K, bounds=(0.0, bat.discharge_max_kw), initialize=0.0)
+
+            @mdl.Expression(mdl.K)
+            def pbat(b, k):
+                return b.pch[k] - b.pdis[k]
+
+            @mdl.Constraint(mdl.K)
+            def soc_dynamics(b, k):
+                stored = bat.charge_efficiency * b.pch[k] - b.pdis[k] / bat.discharge_efficiency
+                return b.soc[k + 1] == keep * b.soc[k] + stored * dt_h / bat.capacity_kwh
+
+        @mdl.Constraint()
+        def initial_soc(b):
+            return b.soc[0] == b.soc0
+
+    # ---- power balance and comfort
+    @mdl.Constraint(mdl.K)
+    def grid_balance(b, k):
+        pb = b.pbat[k] if bat is not None else 0.0
+        return b.pgrid[k] == b.hvac[k] + b.pload[k] + pb - (b.pv[k] - b.pcurt[k])
+
+    @mdl.Constraint(mdl.K)
+    def curtail_limit(b, k):
+        return b.pcurt[k] <= b.pv[k]
+
+    @mdl.Constraint(mdl.J1, mdl.Z)
+    def comfort_low(b, j, z):
+        return b.s[j, z] >= b.wmin[j, z] * (b.tmin[j, z] - b.x[j, room[z]])
+
+    @mdl.Constraint(mdl.J1, mdl.Z)
+    def comfort_high(b, j, z):
+        return b.s[j, z] >= b.wmax[j, z] * (b.x[j, room[z]] - b.tmax[j, z])
+
+    @mdl.Expression()
+    def energy_cost(b):
+        return sum(b.price[k] * b.pgrid[k] for k in b.K) * dt_h
+
+    @mdl.Expression()
+    def comfort_cost(b):
+        return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
+
+    mdl.objective = pyo.Objective(expr=mdl.energy_cost + mdl.comfort_cost, sense=pyo.minimize)
+    return mdl
+
+
+def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
+    """Write one step's measured state and forecast into the model's parameters."""
+    W = st.horizon_steps
+    if data.horizon_steps != W:
+        raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
+    for i, val in enumerate(data.x0):
+        mdl.x0[i] = float(val)
+    for k in range(W):
+        mdl.price[k] = float(data.price_per_kwh[k])
+        mdl.pload[k] = float(data.load_kw[k])
+        mdl.pv[k] = float(data.pv_kw[k])
+        for e in range(3):
+            mdl.d[k, e] = float(data.disturbances[k, e])
+        for z in range(data.temp_min_c.shape[1]):
+            lo, hi = data.temp_min_c[k, z], data.temp_max_c[k, z]
+            mdl.wmin[k + 1, z] = 0.0 if np.isnan(lo) else 1.0
+            mdl.tmin[k + 1, z] = 0.0 if np.isnan(lo) else float(lo)
+            mdl.wmax[k + 1, z] = 0.0 if np.isnan(hi) else 1.0
+            mdl.tmax[k + 1, z] = 0.0 if np.isnan(hi) else float(hi)
+    if st.battery is not None:
+        if data.soc0 is None:
+            raise ValueError("the model has a battery but the step data no SOC")
+        mdl.soc0 = float(data.soc0)
+
+
+def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Plan | None) -> None:
+    """Set the initial point: a shifted previous plan, or a cold start.
+
+    The cold start holds the measured state over the window, flows at a tenth of
+    their range above the minimum (the cubic fan power has zero slope at u = 0)
+    and the battery idle.
+    """
+    W, n, m = st.horizon_steps, len(data.x0), len(st.supply_air_temp_c)
+    if guess is not None:
+        temps, flows = guess.temps_c, guess.flow_kg_s
+        temps = np.vstack([data.x0, temps[1:]])
+        soc = guess.soc
+        pb = guess.battery_power_kw
+        slack = guess.slack_k
+        grid = guess.grid_power_kw
+        curt = guess.pv_curtailed_kw
+    else:
+        temps = np.tile(data.x0, (W + 1, 1))
+        flows = np.tile(st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s), (W, 1))
+        soc = np.full(W + 1, data.soc0 if data.soc0 is not None else np.nan)
+        pb = np.zeros(W)
+        slack = np.zeros((W + 1, m))
+        grid = None
+        curt = np.zeros(W)
+    for j in range(W + 1):
+        for i in range(n):
+            mdl.x[j, i] = float(temps[j, i])
+    for k in range(W):
+        for z in range(m):
+            mdl.u[k, z] = float(np.clip(flows[k, z], st.flow_min_kg_s[z], st.flow_max_kg_s[z]))
+        mdl.pcurt[k] = max(0.0, float(curt[k]))
+    for j in range(1, W + 1):
+        for z in range(m):
+            mdl.s[j, z] = max(0.0, float(slack[j, z]))
+    if st.battery is not None:
+        bat = st.battery
+        mdl.soc[0] = float(data.soc0)
+        for j in range(1, W + 1):
+            mdl.soc[j] = float(np.clip(soc[j], bat.soc_min, bat.soc_max))
+        for k in range(W):
+            if bat.model == "paper":
+                mdl.pb[k] = float(np.clip(pb[k], -bat.discharge_max_kw, bat.charge_max_kw))
+            else:
+                mdl.pch[k] = float(np.clip(max(pb[k], 0.0), 0.0, bat.charge_max_kw))
+                mdl.pdis[k] = float(np.clip(max(-pb[k], 0.0), 0.0, bat.discharge_max_kw))
+    for k in range(W):
+        mdl.pgrid[k] = (
+            max(0.0, float(grid[k])) if grid is not None else max(0.0, pyo.value(_net(mdl, k)))
+        )
+
+
+def _net(mdl: pyo.ConcreteModel, k: int):
+    pb = mdl.pbat[k] if hasattr(mdl, "pbat") else 0.0
+    return mdl.hvac[k] + mdl.pload[k] + pb - mdl.pv[k] + mdl.pcurt[k]
+
+
+def extract_plan(mdl: pyo.ConcreteModel, st: Structure) -> Plan:
+    """Read the solution out of the model as arrays."""
+    W = st.horizon_steps
+    n, m = len(st.thermal.node_names), len(st.supply_air_temp_c)
+
+    def arr(comp, shape):
+        return np.array([pyo.value(comp[idx]) for idx in comp.index_set()], dtype=float).reshape(
+            shape
+        )
+
+    temps = arr(mdl.x, (W + 1, n))
+    flows = arr(mdl.u, (W, m))
+    slack = np.vstack([np.zeros((1, m)), arr(mdl.s, (W, m))])
+    if st.battery is not None:
+        soc = arr(mdl.soc, (W + 1,))
+        pb = np.array([pyo.value(mdl.pbat[k]) for k in range(W)])
+    else:
+        soc = np.full(W + 1, np.nan)
+        pb = np.zeros(W)
+    return Plan(
+        temps_c=temps,
+        soc=soc,
+        flow_kg_s=flows,
+        battery_power_kw=pb,
+        fan_power_kw=np.array([pyo.value(mdl.fan[k]) for k in range(W)]),
+        chiller_power_kw=np.array([pyo.value(mdl.chiller[k]) for k in range(W)]),
+        hvac_power_kw=np.array([pyo.value(mdl.hvac[k]) for k in range(W)]),
+        grid_power_kw=arr(mdl.pgrid, (W,)),
+        pv_curtailed_kw=arr(mdl.pcurt, (W,)),
+        slack_k=slack,
+        objective=float(pyo.value(mdl.objective)),
+    )

@@ -1,0 +1,1 @@
+"""Physical components as pure functions of parameters (no Pyomo, no plotting)."""

@@ -1,0 +1,146 @@
+"""First-order RC thermal network of a building and its zero-order-hold discretisation.
+
+Continuous time, for node i with capacitance C_i::
+
+    C_i dT_i/dt = Σ_j (T_j − T_i)/R_ij + Σ_outdoor (T_out − T_i)/R_i,out
+                  + a_i·I_sol + f_i·Q_int + [room i] c_a·u_i·(T_s,i − T_i)
+
+written as dx/dt = A_c x + B_c v + E_c d with v = u∘(T_s − y), y = C x (room temperatures)
+and d = [T_out, I_sol, Q_int].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import expm
+
+OUTDOOR = "outdoor"
+
+
+@dataclass(frozen=True)
+class ContinuousModel:
+    """Matrices of dx/dt = A_c x + B_c v + E_c d.
+
+    ``a`` is [1/s], ``b`` [K/s per (kg/s·K)], ``e`` per disturbance unit and second,
+    ``c`` selects the room temperature of each zone.
+    """
+
+    node_names: tuple[str, ...]
+    zone_names: tuple[str, ...]
+    a: np.ndarray
+    b: np.ndarray
+    e: np.ndarray
+    c: np.ndarray
+
+
+@dataclass(frozen=True)
+class DiscreteModel:
+    """x⁺ = A x + B v + E d over a step of ``dt_s`` seconds (v and d held)."""
+
+    node_names: tuple[str, ...]
+    zone_names: tuple[str, ...]
+    dt_s: float
+    a: np.ndarray
+    b: np.ndarray
+    e: np.ndarray
+    c: np.ndarray
+
+    @property
+    def zone_index(self) -> np.ndarray:
+        """Node index of each zone's room."""
+        return np.array([self.node_names.index(z) for z in self.zone_names])
+
+
+def continuous_model(
+    capacitance_j_per_k: dict[str, float],
+    resistances_k_per_w: list[tuple[str, str, float]],
+    solar_aperture_m2: dict[str, float],
+    internal_gain_fraction: dict[str, float],
+    zones: list[str],
+    cp_air_j_per_kg_k: float,
+) -> ContinuousModel:
+    """Build A_c, B_c, E_c, C from the network's parameters.
+
+    capacitance_j_per_k: C_i of each node [J/K]; resistances_k_per_w: (node, node or
+    'outdoor', R) [K/W]; solar_aperture_m2: a_i [m²]; internal_gain_fraction: f_i [-];
+    zones: the nodes that receive supply air; cp_air_j_per_kg_k: c_a [J/(kg K)].
+    """
+    names = tuple(capacitance_j_per_k)
+    idx = {n: i for i, n in enumerate(names)}
+    n, m = len(names), len(zones)
+    cap = np.array([capacitance_j_per_k[k] for k in names], dtype=float)
+    g = np.zeros((n, n))  # conductance matrix, W/K (Laplacian with outdoor on the diagonal)
+    g_out = np.zeros(n)
+    for a, b, r in resistances_k_per_w:
+        if b == OUTDOOR or a == OUTDOOR:
+            node = a if b == OUTDOOR else b
+            g_out[idx[node]] += 1.0 / r
+            continue
+        i, j = idx[a], idx[b]
+        g[i, j] += 1.0 / r
+        g[j, i] += 1.0 / r
+    lap = np.diag(g.sum(axis=1) + g_out) - g
+    a_c = -lap / cap[:, None]
+    b_c = np.zeros((n, m))
+    c = np.zeros((m, n))
+    for k, z in enumerate(zones):
+        b_c[idx[z], k] = cp_air_j_per_kg_k / cap[idx[z]]
+        c[k, idx[z]] = 1.0
+    e_c = np.column_stack(
+        [
+            g_out / cap,
+            np.array([solar_aperture_m2.get(k, 0.0) for k in names]) / cap,
+            np.array([internal_gain_fraction.get(k, 0.0) for k in names]) / cap,
+        ]
+    )
+    return ContinuousModel(names, tuple(zones), a_c, b_c, e_c, c)
+
+
+def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
+    """Zero-order hold: A = e^{A_c τ}, [B E] = ∫₀^τ e^{A_c s} ds [B_c E_c].
+
+    Computed with one matrix exponential of the augmented matrix
+    [[A_c, B_c, E_c], [0, 0, 0]] · τ, whose top row blocks are A, B and E.
+    dt_s: step τ [s].
+    """
+    n = model.a.shape[0]
+    inputs = np.hstack([model.b, model.e])
+    k = inputs.shape[1]
+    aug = np.zeros((n + k, n + k))
+    aug[:n, :n] = model.a
+    aug[:n, n:] = inputs
+    phi = expm(aug * dt_s)
+    m = model.b.shape[1]
+    return DiscreteModel(
+        model.node_names,
+        model.zone_names,
+        float(dt_s),
+        phi[:n, :n],
+        phi[:n, n : n + m],
+        phi[:n, n + m :],
+        model.c.copy(),
+    )
+
+
+def step_state(
+    model: DiscreteModel,
+    x: np.ndarray,
+    flow_kg_s: np.ndarray,
+    supply_air_temp_c: np.ndarray,
+    d: np.ndarray,
+) -> np.ndarray:
+    """One step x⁺ = A x + B (u∘(T_s − C x)) + E d.
+
+    x: node temperatures [°C]; flow_kg_s: u per zone [kg/s]; supply_air_temp_c: T_s
+    per zone [°C]; d: [outdoor temperature °C, irradiance W/m², internal gains W].
+    """
+    v = flow_kg_s * (supply_air_temp_c - model.c @ x)
+    return model.a @ x + model.b @ v + model.e @ d
+
+
+def time_constants_s(model: ContinuousModel) -> np.ndarray:
+    """Time constants −1/λ of the network without air flow, sorted ascending [s]."""
+    lam = np.linalg.eigvals(model.a).real
+    return np.sort(-1.0 / lam)

@@ -1,0 +1,156 @@
+"""A whole run: closed loop, result files, log and figures in one folder."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from hvacsim.io import results
+from hvacsim.kpis import compute_kpis
+from hvacsim.scenario import Scenario, dump_scenario
+from hvacsim.simulate import ClosedLoop, StepRecord
+
+log = logging.getLogger("hvacsim")
+
+
+def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
+    """One trace.csv row: states at the start of the step, the step's held powers."""
+    st, p = loop.structure, loop.profiles
+    th = st.thermal
+    k = rec.step
+    row: dict[str, Any] = {
+        "time": p.index[k].isoformat(),
+        "step": k,
+        "occupied": bool(p.occupied[k]),
+        "temp_min_c": p.temp_min_c[k],
+        "temp_max_c": p.temp_max_c[k],
+    }
+    for c in ("outdoor_temp_c", "solar_w_m2", "internal_gain_w"):
+        row[c] = getattr(rec.truth, c)
+        row[f"{c}_forecast"] = getattr(rec.forecast, c)
+    for i, n in enumerate(th.node_names):
+        row[f"temp_{n}_c"] = float(rec.state.temps_c[i])
+    u = rec.decision.control.flow_kg_s
+    for z, name in enumerate(th.zone_names):
+        row[f"flow_{name}_kg_s"] = float(u[z])
+        row[f"comfort_violation_{name}_k"] = float(rec.comfort_violation_k[z])
+    m = rec.meter
+    row.update(
+        fan_power_kw=m.fan_power_kw,
+        chiller_power_kw=m.chiller_power_kw,
+        hvac_power_kw=m.hvac_power_kw,
+        load_kw=m.load_kw,
+        load_kw_forecast=rec.forecast.load_kw,
+        pv_kw=m.pv_kw,
+        pv_kw_forecast=rec.forecast.pv_kw,
+        battery_power_kw=m.battery_power_kw,
+        soc=rec.state.soc if rec.state.soc is not None else float("nan"),
+        grid_power_kw=m.grid_power_kw,
+        pv_curtailed_kw=m.pv_curtailed_kw,
+        price_per_kwh=rec.price_per_kwh,
+        cost=rec.cost,
+        objective=rec.decision.objective,
+        solve_time_s=rec.decision.solve_time_s,
+        solver_time_s=rec.decision.solver_time_s,
+        solver_status=rec.decision.status,
+        iterations=rec.decision.iterations,
+    )
+    return row
+
+
+@dataclass
+class RunResult:
+    out_dir: Path
+    kpis: dict[str, Any]
+
+
+def _file_logger(path: Path) -> logging.Handler:
+    handler = logging.FileHandler(path, mode="w", encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    handler.setLevel(logging.INFO)
+    return handler
+
+
+def run_scenario(
+    scenario: Scenario,
+    out_dir: Path,
+    *,
+    force: bool = False,
+    plots: bool = True,
+    on_step=None,
+) -> RunResult:
+    """Simulate ``scenario`` and write every output into ``out_dir``.
+
+    on_step: optional callback receiving each trace row (a dict) as it is written.
+    """
+    out = results.prepare_out_dir(Path(out_dir), force)
+    handler = _file_logger(out / results.LOG)
+    root = logging.getLogger("hvacsim")
+    root.addHandler(handler)
+    old_level = root.level
+    root.setLevel(min(old_level or logging.INFO, logging.INFO))
+    try:
+        results.write_atomic(out / results.RESOLVED, dump_scenario(scenario))
+        log.info(
+            "scenario %s: %d steps of %s", scenario.name, scenario.time.n_steps, scenario.time.step
+        )
+        loop = ClosedLoop(scenario)
+        th = loop.structure.thermal
+        nodes, zones = list(th.node_names), list(th.zone_names)
+        with results.TraceWriter(out / results.TRACE, results.trace_columns(nodes, zones)) as tw:
+
+            def record(rec: StepRecord) -> None:
+                row = trace_row(rec, loop)
+                tw.append(row)
+                if rec.decision.failed:
+                    log.warning("step %d: %s", rec.step, rec.decision.status)
+                if on_step is not None:
+                    on_step(row)
+
+            final = loop.run(record)
+        if loop.first_plan is not None:
+            plan = results.plan_frame(
+                loop.first_plan,
+                loop.first_data,
+                loop.profiles.index,
+                nodes,
+                zones,
+                loop.structure.dt_h,
+            )
+            results.write_atomic(out / results.PLAN, plan.to_csv(index=False))
+        else:
+            log.warning("the first solve failed: no plan.csv")
+        trace = results.read_trace(out / results.TRACE)
+        kpis = compute_kpis(trace, loop.structure.dt_h, zones)
+        kpis["currency"] = scenario.tariff.currency
+        kpis["first_solve_objective"] = (
+            loop.first_plan.objective if loop.first_plan is not None else None
+        )
+        kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
+        kpis["final_state"] = {
+            **{f"temp_{n}_c": float(final.temps_c[i]) for i, n in enumerate(nodes)},
+            "soc": final.soc,
+        }
+        results.write_json(out / results.KPIS, kpis)
+        log.info(
+            "done: cost %.4f %s, discomfort %.4f K·h, %d solver failures",
+            kpis["total_cost"],
+            scenario.tariff.currency,
+            kpis["thermal_discomfort_kh"],
+            kpis["solver_failures"],
+        )
+        if plots:
+            from hvacsim import plotting
+
+            plotting.save_run_figures(out)
+        return RunResult(out, kpis)
+    finally:
+        root.removeHandler(handler)
+        root.setLevel(old_level)
+        handler.close()
+
+
+def default_out_dir(scenario: Scenario) -> Path:
+    return Path("results") / scenario.name

@@ -1,0 +1,707 @@
+"""The scenario file: one declarative schema, validated once at the door.
+
+Every field carries its unit in its name. Unknown keys are errors. After
+validation a :class:`Scenario` is immutable; :func:`load_scenario` is the only way
+in from a file and reports every problem as a :class:`~hvacsim.errors.ScenarioError`
+that names the file, the key path and (where known) the YAML line.
+"""
+
+from __future__ import annotations
+
+import copy
+import datetime as _dt
+import difflib
+import logging
+import math
+import re
+import zoneinfo
+from pathlib import Path
+from typing import Annotated, Any, Literal, get_args, get_origin
+
+import pandas as pd
+import yaml
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from hvacsim.errors import ScenarioError
+
+log = logging.getLogger(__name__)
+
+OUTDOOR = "outdoor"
+DISTURBANCES = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
+
+PosFloat = Annotated[float, Field(gt=0)]
+NonNegFloat = Annotated[float, Field(ge=0)]
+Fraction = Annotated[float, Field(ge=0, le=1)]
+
+
+class YamlLoader(yaml.SafeLoader):
+    """SafeLoader that also reads YAML 1.2 floats such as 5.0e6 or 1e-3 as numbers
+    (YAML 1.1, and so PyYAML, would read them as strings)."""
+
+
+YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(
+        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
+        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
+        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
+        |[-+]?\.(?:inf|Inf|INF)
+        |\.(?:nan|NaN|NAN))$""",
+        re.X,
+    ),
+    list("-+0123456789."),
+)
+
+
+def yaml_load(text: str) -> Any:
+    """Parse YAML text with :class:`YamlLoader`."""
+    return yaml.load(text, Loader=YamlLoader)  # noqa: S506 - a SafeLoader subclass
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
+
+
+def parse_clock(text: str) -> int:
+    """Minutes after midnight of a wall-clock time 'HH:MM' ('24:00' allowed) [min]."""
+    try:
+        hh, mm = text.split(":")
+        h, m = int(hh), int(mm)
+    except (AttributeError, ValueError):
+        raise ValueError(f"expected a time of day 'HH:MM', found {text!r}") from None
+    if not (0 <= h <= 24 and 0 <= m < 60) or (h == 24 and m != 0):
+        raise ValueError(f"expected a time of day between 00:00 and 24:00, found {text!r}")
+    return 60 * h + m
+
+
+def parse_duration(text: str) -> pd.Timedelta:
+    """A positive duration such as '15min', '24h', '1d'."""
+    try:
+        td = pd.Timedelta(text)
+    except (ValueError, TypeError):
+        raise ValueError(f"expected a duration such as '15min' or '24h', found {text!r}") from None
+    if pd.isna(td) or td <= pd.Timedelta(0):
+        raise ValueError(f"expected a positive duration, found {text!r}")
+    return td
+
+
+# --------------------------------------------------------------------------- time
+class TimeConfig(_Model):
+    """Simulated period. Times are local wall-clock times in ``timezone``."""
+
+    start: str = Field(description="first step's local wall-clock time 'YYYY-MM-DD HH:MM'")
+    timezone: str = Field("UTC", description="IANA time zone, e.g. America/Los_Angeles")
+    step: str = Field("15min", description="control and simulation step (tau)")
+    duration: str = Field("24h", description="simulated period; a multiple of the step")
+
+    @field_validator("start", mode="before")
+    @classmethod
+    def _start_text(cls, v: Any) -> Any:
+        if isinstance(v, _dt.datetime | _dt.date):
+            return v.isoformat(sep=" ") if isinstance(v, _dt.datetime) else v.isoformat()
+        return v
+
+    @field_validator("timezone")
+    @classmethod
+    def _tz(cls, v: str) -> str:
+        try:
+            zoneinfo.ZoneInfo(v)
+        except (zoneinfo.ZoneInfoNotFoundError, ValueError):
+            raise ValueError(
+                f"expected an IANA time zone such as 'Europe/Paris', found {v!r}"
+            ) from None
+        return v
+
+    @field_validator("step", "duration")
+    @classmethod
+    def _dur(cls, v: str) -> str:
+        parse_duration(v)
+        return v
+
+    @field_validator("start")
+    @classmethod
+    def _start(cls, v: str) -> str:
+        try:
+            ts = pd.Timestamp(v)
+        except (ValueError, TypeError):
+            raise ValueError(f"expected a local time 'YYYY-MM-DD HH:MM', found {v!r}") from None
+        if ts.tzinfo is not None:
+            raise ValueError(
+                f"expected a local wall-clock time without offset (the zone is time.timezone), "
+                f"found {v!r}"
+            )
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self) -> TimeConfig:
+        step, dur = parse_duration(self.step), parse_duration(self.duration)
+        if dur % step != pd.Timedelta(0):
+            raise ValueError(f"duration {self.duration} is not a whole number of steps {self.step}")
+        if pd.Timedelta("1D") % step != pd.Timedelta(0):
+            raise ValueError(f"step {self.step} does not divide a day")
+        try:
+            pd.Timestamp(self.start).tz_localize(
+                self.timezone, ambiguous="raise", nonexistent="raise"
+            )
+        except Exception:  # pytz/zoneinfo raise different classes for DST gaps and folds
+            raise ValueError(
+                f"start {self.start} is ambiguous or does not exist in {self.timezone} "
+                "(daylight-saving change); pick another start time"
+            ) from None
+        return self
+
+    @property
+    def step_td(self) -> pd.Timedelta:
+        return parse_duration(self.step)
+
+    @property
+    def dt_s(self) -> float:
+        """Step length [s]."""
+        return self.step_td.total_seconds()
+
+    @property
+    def n_steps(self) -> int:
+        return int(parse_duration(self.duration) / self.step_td)
+
+    def index(self, n: int) -> pd.DatetimeIndex:
+        """Time-zone-aware start times of steps 0 … n−1."""
+        t0 = pd.Timestamp(self.start).tz_localize(self.timezone)
+        utc = pd.date_range(t0.tz_convert("UTC"), periods=n, freq=self.step_td)
+        return utc.tz_convert(self.timezone)
+
+
+# ----------------------------------------------------------------------- building
+class NodeConfig(_Model):
+    capacitance_j_per_k: PosFloat = Field(description="heat capacity C_i [J/K]")
+    solar_aperture_m2: NonNegFloat = Field(0.0, description="a_i: W absorbed per W/m2 [m2]")
+    internal_gain_fraction: Fraction = Field(0.0, description="f_i: share of internal gains [-]")
+    initial_temp_c: float | None = Field(None, description="initial temperature [°C]")
+
+
+class ZoneConfig(_Model):
+    supply_air_temp_c: float = Field(description="supply air temperature T_s [°C]")
+    flow_min_kg_s: NonNegFloat = Field(0.0, description="u_min [kg/s]")
+    flow_max_kg_s: PosFloat = Field(description="u_max [kg/s]")
+    fan_rated_power_w: NonNegFloat = Field(description="fan power at rated flow [W]")
+    fan_rated_flow_kg_s: PosFloat = Field(description="rated flow of the fan [kg/s]")
+
+    @model_validator(mode="after")
+    def _order(self) -> ZoneConfig:
+        if self.flow_min_kg_s > self.flow_max_kg_s:
+            raise ValueError(
+                f"flow_min_kg_s ({self.flow_min_kg_s}) must not exceed "
+                f"flow_max_kg_s ({self.flow_max_kg_s})"
+            )
+        return self
+
+
+class BuildingConfig(_Model):
+    cp_air_j_per_kg_k: PosFloat = Field(1005.0, description="c_a, heat capacity of air [J/(kg K)]")
+    cop: PosFloat = Field(3.5, description="chiller coefficient of performance [-]")
+    return_ratio: Fraction = Field(0.0, description="d_p, share of return air in the mix [-]")
+    hvac_power_max_kw: PosFloat = Field(description="P_H,max [kW]")
+    initial_temp_c: float = Field(description="initial temperature of every node [°C]")
+    nodes: dict[str, NodeConfig] = Field(description="thermal nodes (walls, floor, rooms, …)")
+    resistances_k_per_w: list[list[Any]] = Field(
+        description="[node, node-or-'outdoor', R] thermal resistances [K/W]"
+    )
+    zones: dict[str, ZoneConfig] = Field(description="the rooms that get supply air")
+
+    @field_validator("nodes", "zones")
+    @classmethod
+    def _non_empty(cls, v: dict) -> dict:
+        if not v:
+            raise ValueError("expected at least one entry")
+        if OUTDOOR in v:
+            raise ValueError(f"'{OUTDOOR}' is reserved for the outdoor air")
+        return v
+
+    @field_validator("resistances_k_per_w")
+    @classmethod
+    def _triples(cls, v: list) -> list:
+        for i, row in enumerate(v):
+            ok = (
+                isinstance(row, list)
+                and len(row) == 3
+                and all(isinstance(x, str) for x in row[:2])
+                and isinstance(row[2], int | float)
+                and not isinstance(row[2], bool)
+            )
+            if not ok:
+                raise ValueError(f"entry {i}: expected [node, node-or-outdoor, R], found {row!r}")
+            if not (row[2] > 0 and math.isfinite(row[2])):
+                raise ValueError(
+                    f"entry {i}: resistance must be positive and finite, found {row[2]}"
+                )
+            if row[0] == row[1]:
+                raise ValueError(
+                    f"entry {i}: a resistance joins two different nodes, found {row!r}"
+                )
+        return v
+
+    @model_validator(mode="after")
+    def _topology(self) -> BuildingConfig:
+        names = set(self.nodes)
+        seen = set()
+        for i, (a, b, _) in enumerate(self.resistances_k_per_w):
+            for end in (a, b):
+                if end != OUTDOOR and end not in names:
+                    raise ValueError(
+                        f"resistances_k_per_w entry {i} names unknown node {end!r}; "
+                        f"known: {sorted(names)} or '{OUTDOOR}'"
+                    )
+            pair = frozenset((a, b))
+            if pair in seen:
+                raise ValueError(f"resistances_k_per_w entry {i} repeats the pair {a!r}–{b!r}")
+            seen.add(pair)
+        for z in self.zones:
+            if z not in names:
+                raise ValueError(f"zone {z!r} is not a node; nodes: {sorted(names)}")
+        # every node must reach the outdoor air, or its temperature has no reference
+        adj: dict[str, set[str]] = {n: set() for n in [*names, OUTDOOR]}
+        for a, b, _ in self.resistances_k_per_w:
+            adj[a].add(b)
+            adj[b].add(a)
+        reached, todo = {OUTDOOR}, [OUTDOOR]
+        while todo:
+            for nb in adj[todo.pop()] - reached:
+                reached.add(nb)
+                todo.append(nb)
+        cut = sorted(names - reached)
+        if cut:
+            raise ValueError(
+                f"nodes {cut} are not connected to the outdoor air through any resistance"
+            )
+        return self
+
+    def initial_temps_c(self) -> list[float]:
+        """Initial temperature of each node in node order [°C]."""
+        return [
+            self.initial_temp_c if n.initial_temp_c is None else n.initial_temp_c
+            for n in self.nodes.values()
+        ]
+
+
+# ---------------------------------------------------------------------- schedules
+def _check_intervals(rows: list, what: str, n_fields: int) -> list[tuple[int, int]]:
+    out = []
+    for i, row in enumerate(rows):
+        if not isinstance(row, list) or len(row) != n_fields:
+            shape = "[start, end]" if n_fields == 2 else "[start, end, price]"
+            raise ValueError(f"{what} entry {i}: expected {shape}, found {row!r}")
+        a, b = parse_clock(row[0]), parse_clock(row[1])
+        if a >= b:
+            raise ValueError(f"{what} entry {i}: start {row[0]} must come before end {row[1]}")
+        out.append((a, b))
+    return out
+
+
+class OccupancyConfig(_Model):
+    occupied: list[list[str]] = Field(description="occupied intervals of each day [HH:MM, HH:MM]")
+    comfort_occupied_c: list[float] = Field([21.0, 25.0], description="[T_min, T_max] [°C]")
+    comfort_unoccupied_c: list[float] | None = Field(None, description="band or null: no limit")
+    internal_gain_w: dict[Literal["occupied", "unoccupied"], NonNegFloat] = Field(
+        description="internal heat gains Q_int [W]"
+    )
+
+    @field_validator("occupied")
+    @classmethod
+    def _intervals(cls, v: list) -> list:
+        spans = sorted(_check_intervals(v, "occupied", 2))
+        for (_a0, b0), (a1, _) in zip(spans, spans[1:], strict=False):
+            if a1 < b0:
+                raise ValueError("occupied intervals overlap")
+        return v
+
+    @field_validator("comfort_occupied_c", "comfort_unoccupied_c")
+    @classmethod
+    def _band(cls, v: list | None) -> list | None:
+        if v is not None and (len(v) != 2 or not v[0] < v[1]):
+            raise ValueError(
+                f"expected a comfort band [T_min, T_max] with T_min < T_max, found {v}"
+            )
+        return v
+
+    @field_validator("internal_gain_w")
+    @classmethod
+    def _both(cls, v: dict) -> dict:
+        missing = {"occupied", "unoccupied"} - set(v)
+        if missing:
+            raise ValueError(f"missing {sorted(missing)}")
+        return v
+
+
+class WeatherConfig(_Model):
+    builtin: Literal["paper-summer-day"] | None = Field(
+        None, description="built-in daily profile (repeats every day)"
+    )
+    csv: str | None = Field(
+        None, description="CSV with columns time, outdoor_temp_c, solar_w_m2 (time-zone-aware)"
+    )
+
+    @model_validator(mode="after")
+    def _one(self) -> WeatherConfig:
+        if (self.builtin is None) == (self.csv is None):
+            raise ValueError("give exactly one of 'builtin' or 'csv'")
+        return self
+
+
+class TariffConfig(_Model):
+    currency: str = Field("USD", description="currency of the prices")
+    tou: list[list[Any]] = Field(description="[start, end, price per kWh] covering 00:00–24:00")
+
+    @field_validator("tou")
+    @classmethod
+    def _tou(cls, v: list) -> list:
+        spans = _check_intervals(v, "tou", 3)
+        for i, row in enumerate(v):
+            p = row[2]
+            if isinstance(p, bool) or not isinstance(p, int | float) or not math.isfinite(p):
+                raise ValueError(f"tou entry {i}: expected a price per kWh, found {p!r}")
+            if p < 0:
+                raise ValueError(f"tou entry {i}: price must not be negative, found {p}")
+        order = sorted(range(len(spans)), key=lambda i: spans[i])
+        t = 0
+        for i in order:
+            a, b = spans[i]
+            if a > t:
+                raise ValueError(f"tou leaves a gap from {t // 60:02d}:{t % 60:02d} to {v[i][0]}")
+            if a < t:
+                raise ValueError(f"tou entry {i} ({v[i][0]}–{v[i][1]}) overlaps the one before it")
+            t = b
+        if t != 24 * 60:
+            raise ValueError(f"tou must cover the whole day; it ends at {t // 60:02d}:{t % 60:02d}")
+        return v
+
+
+class LoadsConfig(_Model):
+    inflexible_kw: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
+        None, description="inflexible electric load by occupancy [kW]"
+    )
+    csv: str | None = Field(None, description="CSV with columns time, load_kw")
+
+    @model_validator(mode="after")
+    def _one(self) -> LoadsConfig:
+        if (self.inflexible_kw is None) == (self.csv is None):
+            raise ValueError("give exactly one of 'inflexible_kw' or 'csv'")
+        if self.inflexible_kw is not None and set(self.inflexible_kw) != {"occupied", "unoccupied"}:
+            raise ValueError("inflexible_kw needs both 'occupied' and 'unoccupied'")
+        return self
+
+
+class PVConfig(_Model):
+    rated_kw: NonNegFloat = Field(description="P_pv,rated at 1000 W/m2 [kW]")
+    csv: str | None = Field(
+        None, description="CSV with columns time, pv_kw: a PV power profile used instead of α"
+    )
+
+
+class BatteryConfig(_Model):
+    model: Literal["paper", "split"] = Field("paper", description="battery model")
+    capacity_kwh: PosFloat = Field(description="Q_bat [kWh]")
+    soc_initial: Fraction = Field(description="SOC at the start [-]")
+    soc_min: Fraction = Field(0.0, description="E- [-]")
+    soc_max: Fraction = Field(1.0, description="E+ [-]")
+    charge_max_kw: NonNegFloat = Field(description="c_r [kW]")
+    discharge_max_kw: NonNegFloat = Field(description="d_r [kW]")
+    efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.95, description="rho, model 'paper' only [-]"
+    )
+    charge_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.95, description="eta_c, model 'split' only [-]"
+    )
+    discharge_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.95, description="eta_d, model 'split' only [-]"
+    )
+    decay_per_step: Annotated[float, Field(ge=0, lt=1)] = Field(
+        0.0, description="nu, self-discharge per step [-]"
+    )
+
+    @model_validator(mode="after")
+    def _check(self) -> BatteryConfig:
+        if self.soc_min > self.soc_max:
+            raise ValueError(f"soc_min ({self.soc_min}) must not exceed soc_max ({self.soc_max})")
+        if not self.soc_min <= self.soc_initial <= self.soc_max:
+            raise ValueError(
+                f"soc_initial ({self.soc_initial}) must lie in [soc_min, soc_max] = "
+                f"[{self.soc_min}, {self.soc_max}]"
+            )
+        wrong = {"paper": {"charge_efficiency", "discharge_efficiency"}, "split": {"efficiency"}}
+        bad = wrong[self.model] & self.model_fields_set
+        if bad:
+            raise ValueError(f"{sorted(bad)} do not apply to battery model '{self.model}'")
+        return self
+
+
+class ForecastErrorConfig(_Model):
+    seed: int = Field(0, description="seed of the forecast-error generator")
+    std: dict[
+        Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"], NonNegFloat
+    ] = Field(default_factory=dict, description="standard deviation of each disturbance's error")
+
+
+class SolverConfig(_Model):
+    name: Literal["cyipopt", "ipopt"] = Field("cyipopt", description="Pyomo solver interface")
+    options: dict[str, float | int | str] = Field(
+        default_factory=lambda: {"tol": 1e-8}, description="Ipopt options"
+    )
+
+
+class ControllerConfig(_Model):
+    kind: Literal["nl-empc"] = Field("nl-empc", description="controller")
+    horizon: str = Field("24h", description="prediction window W")
+    horizon_mode: Literal["receding", "shrinking"] = Field("receding")
+    comfort_penalty_per_kh: PosFloat = Field(
+        10.0, description="price of comfort-band violation [currency per K·h]"
+    )
+    comfort_margin_k: NonNegFloat = Field(
+        0.2,
+        description="back-off: the band the controller plans for is narrowed by this on "
+        "each side, so that forecast errors do not push the room out of the real band [K]",
+    )
+    warm_start: bool = Field(True, description="start each solve from the shifted last plan")
+    solver: SolverConfig = Field(default_factory=SolverConfig)
+
+    @field_validator("horizon")
+    @classmethod
+    def _dur(cls, v: str) -> str:
+        parse_duration(v)
+        return v
+
+
+class Scenario(_Model):
+    """A validated, immutable scenario."""
+
+    name: str = Field(description="scenario name (default output folder results/<name>)")
+    description: str = Field("", description="free text")
+    time: TimeConfig
+    building: BuildingConfig
+    occupancy: OccupancyConfig
+    weather: WeatherConfig
+    tariff: TariffConfig
+    loads: LoadsConfig
+    pv: PVConfig | None = None
+    battery: BatteryConfig | None = None
+    forecast_error: ForecastErrorConfig = Field(default_factory=ForecastErrorConfig)
+    controller: ControllerConfig = Field(default_factory=ControllerConfig)
+
+    @model_validator(mode="after")
+    def _horizon(self) -> Scenario:
+        h, step = parse_duration(self.controller.horizon), self.time.step_td
+        if h < step:
+            raise ValueError(
+                f"controller.horizon ({self.controller.horizon}) is shorter than one step "
+                f"({self.time.step})"
+            )
+        if h % step != pd.Timedelta(0):
+            raise ValueError(
+                f"controller.horizon ({self.controller.horizon}) is not a whole number of steps"
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _margin(self) -> Scenario:
+        m = self.controller.comfort_margin_k
+        for key in ("comfort_occupied_c", "comfort_unoccupied_c"):
+            band = getattr(self.occupancy, key)
+            if band is not None and band[1] - band[0] <= 2 * m:
+                raise ValueError(
+                    f"controller.comfort_margin_k ({m}) leaves nothing of occupancy.{key} "
+                    f"{band}; it must be less than half the band's width"
+                )
+        return self
+
+    @property
+    def horizon_steps(self) -> int:
+        return int(parse_duration(self.controller.horizon) / self.time.step_td)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data with every default filled in (what scenario.resolved.yaml holds)."""
+        return self.model_dump(mode="python")
+
+
+# ------------------------------------------------------------------------ loading
+def set_override(data: dict[str, Any], assignment: str) -> None:
+    """Apply one ``dotted.key=value`` override (value parsed as YAML) to raw data."""
+    if "=" not in assignment:
+        raise ScenarioError(f"--set expects KEY=VALUE, found {assignment!r}")
+    key, _, text = assignment.partition("=")
+    path = key.strip().split(".")
+    if not all(path):
+        raise ScenarioError(f"--set: malformed key path {key!r}")
+    try:
+        value = yaml_load(text)
+    except yaml.YAMLError as exc:
+        raise ScenarioError(f"--set {key}: value is not valid YAML ({exc})", key=key) from None
+    node = data
+    for i, part in enumerate(path[:-1]):
+        nxt = node.get(part)
+        if nxt is None:
+            nxt = node[part] = {}
+        if not isinstance(nxt, dict):
+            raise ScenarioError(
+                f"--set: {'.'.join(path[: i + 1])} is not a mapping", key=".".join(path)
+            )
+        node = nxt
+    node[path[-1]] = value
+
+
+def _line_index(text: str) -> dict[tuple, int]:
+    """Map key paths of a YAML document to 1-based line numbers."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError:
+        return {}
+    out: dict[tuple, int] = {}
+
+    def walk(node: yaml.Node, path: tuple) -> None:
+        out.setdefault(path, node.start_mark.line + 1)
+        if isinstance(node, yaml.MappingNode):
+            for k, v in node.value:
+                out[path + (k.value,)] = k.start_mark.line + 1
+                walk(v, path + (k.value,))
+        elif isinstance(node, yaml.SequenceNode):
+            for i, v in enumerate(node.value):
+                walk(v, path + (i,))
+
+    if root is not None:
+        walk(root, ())
+    return out
+
+
+def _fields_at(loc: tuple) -> list[str]:
+    """Names of the fields allowed in the mapping at ``loc`` of a Scenario."""
+    cls: Any = Scenario
+    for part in loc:
+        if not (isinstance(cls, type) and issubclass(cls, BaseModel)):
+            return []
+        if part not in cls.model_fields:
+            return []
+        ann = cls.model_fields[part].annotation
+        while get_origin(ann) is not None:  # unwrap Optional / dict values
+            args = [a for a in get_args(ann) if a is not type(None)]
+            if get_origin(ann) is dict:
+                return []
+            ann = args[0] if args else None
+        cls = ann
+    if isinstance(cls, type) and issubclass(cls, BaseModel):
+        return list(cls.model_fields)
+    return []
+
+
+def _format_error(err: dict, file: str | None, lines: dict[tuple, int]) -> ScenarioError:
+    loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+    key = ".".join(str(p) for p in loc)
+    line = None
+    for n in range(len(loc), -1, -1):
+        if loc[:n] in lines:
+            line = lines[loc[:n]]
+            break
+    kind = err["type"]
+    if kind == "extra_forbidden":
+        allowed = _fields_at(loc[:-1])
+        close = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
+        hint = f" — did you mean '{close[0]}'?" if close else ""
+        msg = (
+            f"unknown key{hint} Expected one of: {', '.join(allowed)}" if allowed else "unknown key"
+        )
+    elif kind == "missing":
+        msg = "required key is missing"
+    else:
+        msg = err["msg"].removeprefix("Value error, ")
+        if kind not in ("value_error", "assertion_error"):
+            msg += f" (found {err.get('input')!r})"
+    return ScenarioError(msg, file=file, key=key or None, line=line)
+
+
+def validate_data(data: Any, *, file: str | None = None, text: str | None = None) -> Scenario:
+    """Validate raw scenario data (as loaded from YAML) into a :class:`Scenario`."""
+    if not isinstance(data, dict):
+        raise ScenarioError(
+            f"expected a mapping of scenario keys at the top level, found {type(data).__name__}",
+            file=file,
+        )
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        lines = _line_index(text) if text else {}
+        errors = [_format_error(e, file, lines) for e in exc.errors()]
+        first = errors[0]
+        if len(errors) > 1:
+            more = "\n".join(f"  also: {e}" for e in errors[1:6])
+            first = ScenarioError(
+                f"{first.message}\n{more}", file=file, key=first.key, line=first.line
+            )
+        raise first from None
+
+
+def read_yaml(path: str | Path) -> tuple[Any, str]:
+    """Parse a YAML file; errors name the file and the line."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise ScenarioError("file not found", file=str(p)) from None
+    except IsADirectoryError:
+        raise ScenarioError("expected a YAML file, found a directory", file=str(p)) from None
+    except OSError as exc:
+        raise ScenarioError(f"cannot read file ({exc.strerror})", file=str(p)) from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        raise ScenarioError(
+            "expected a UTF-8 text YAML file, found binary data", file=str(p)
+        ) from None
+    if "\x00" in text:
+        raise ScenarioError("expected a YAML text file, found binary data", file=str(p))
+    try:
+        data = yaml_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise ScenarioError(
+            f"YAML syntax error: {problem}",
+            file=str(p),
+            line=mark.line + 1 if mark else None,
+        ) from None
+    if data is None:
+        raise ScenarioError("the file is empty; expected a scenario mapping", file=str(p))
+    return data, text
+
+
+def _resolve_paths(data: dict, base: Path) -> None:
+    """Make CSV paths absolute, relative to the scenario file's folder."""
+    for section in ("weather", "loads", "pv"):
+        sec = data.get(section)
+        if isinstance(sec, dict) and isinstance(sec.get("csv"), str):
+            sec["csv"] = str((base / sec["csv"]).resolve())
+
+
+def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
+    """Read, override (``dotted.key=value``) and validate a scenario file."""
+    data, text = read_yaml(path)
+    if not isinstance(data, dict):
+        raise ScenarioError(
+            f"expected a mapping of scenario keys, found {type(data).__name__}", file=str(path)
+        )
+    data = copy.deepcopy(data)
+    data.setdefault("name", Path(path).stem)
+    for item in overrides:
+        try:
+            set_override(data, item)
+        except ScenarioError as exc:
+            raise ScenarioError(exc.message, file=str(path), key=exc.key) from None
+    _resolve_paths(data, Path(path).resolve().parent)
+    return validate_data(data, file=str(path), text=text)
+
+
+def dump_scenario(scenario: Scenario) -> str:
+    """YAML text of a scenario with every default filled in."""
+    return yaml.safe_dump(scenario.to_dict(), sort_keys=False, allow_unicode=True)

@@ -1,0 +1,177 @@
+"""The closed loop: u = controller.step(state, forecast); state = plant.step(u, truth)."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hvacsim.controllers.nl_empc import NLEMPC, Decision
+from hvacsim.mpc.problem import BatteryParams, Plan, StepData, Structure
+from hvacsim.mpc.solver import IpoptSolver
+from hvacsim.physics import rc_network
+from hvacsim.plant import Disturbance, Meter, Plant, PlantState
+from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
+from hvacsim.scenario import Scenario
+
+log = logging.getLogger(__name__)
+
+
+def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
+    """The building's discretised RC network."""
+    b = scenario.building
+    cont = rc_network.continuous_model(
+        capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in b.nodes.items()},
+        resistances_k_per_w=[tuple(r) for r in b.resistances_k_per_w],
+        solar_aperture_m2={k: n.solar_aperture_m2 for k, n in b.nodes.items()},
+        internal_gain_fraction={k: n.internal_gain_fraction for k, n in b.nodes.items()},
+        zones=list(b.zones),
+        cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
+    )
+    return rc_network.discretise(cont, scenario.time.dt_s)
+
+
+def structure_of(scenario: Scenario) -> Structure:
+    """The MPC's fixed structure for a scenario."""
+    b = scenario.building
+    zones = list(b.zones.values())
+    bat = scenario.battery
+    return Structure(
+        thermal=thermal_model(scenario),
+        horizon_steps=scenario.horizon_steps,
+        supply_air_temp_c=np.array([z.supply_air_temp_c for z in zones]),
+        flow_min_kg_s=np.array([z.flow_min_kg_s for z in zones]),
+        flow_max_kg_s=np.array([z.flow_max_kg_s for z in zones]),
+        fan_rated_power_w=np.array([z.fan_rated_power_w for z in zones]),
+        fan_rated_flow_kg_s=np.array([z.fan_rated_flow_kg_s for z in zones]),
+        cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
+        cop=b.cop,
+        return_ratio=b.return_ratio,
+        hvac_power_max_kw=b.hvac_power_max_kw,
+        battery=None
+        if bat is None
+        else BatteryParams(
+            model=bat.model,
+            capacity_kwh=bat.capacity_kwh,
+            soc_min=bat.soc_min,
+            soc_max=bat.soc_max,
+            charge_max_kw=bat.charge_max_kw,
+            discharge_max_kw=bat.discharge_max_kw,
+            efficiency=bat.efficiency,
+            charge_efficiency=bat.charge_efficiency,
+            discharge_efficiency=bat.discharge_efficiency,
+            decay_per_step=bat.decay_per_step,
+        ),
+        comfort_penalty_per_kh=scenario.controller.comfort_penalty_per_kh,
+    )
+
+
+@dataclass
+class StepRecord:
+    """What one closed-loop step produced (a trace row, before formatting)."""
+
+    step: int
+    state: PlantState
+    decision: Decision
+    meter: Meter
+    truth: Disturbance
+    forecast: Disturbance
+    price_per_kwh: float
+    cost: float
+    comfort_violation_k: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+
+class ClosedLoop:
+    """A scenario's receding-horizon simulation, advanced one step at a time."""
+
+    def __init__(self, scenario: Scenario, solver: IpoptSolver | None = None) -> None:
+        self.scenario = scenario
+        self.structure = structure_of(scenario)
+        self.profiles: Profiles = build_profiles(scenario)
+        self.plant = Plant(self.structure)
+        cfg = scenario.controller.solver
+        self.controller = NLEMPC(
+            self.structure,
+            solver or IpoptSolver(cfg.name, cfg.options),
+            warm_start=scenario.controller.warm_start,
+        )
+        bat = scenario.battery
+        self.state = PlantState(
+            np.array(scenario.building.initial_temps_c(), dtype=float),
+            bat.soc_initial if bat is not None else None,
+        )
+        self.k = 0
+        self.n_steps = scenario.time.n_steps
+        self.first_plan: Plan | None = None
+        self.first_data: StepData | None = None
+
+    def window(self) -> int:
+        if self.scenario.controller.horizon_mode == "shrinking":
+            return self.n_steps - self.k
+        return self.scenario.horizon_steps
+
+    def forecast(self) -> StepData:
+        """The controller's view at the current step: measured state and forecast."""
+        k, w, p = self.k, self.window(), self.profiles
+        sl = slice(k, k + w)
+        fc = p.forecast.iloc[sl]
+        m = len(self.structure.supply_air_temp_c)
+        band = slice(k + 1, k + w + 1)
+        dist = fc[list(DISTURBANCE_COLUMNS)].to_numpy(float)
+        margin = self.scenario.controller.comfort_margin_k
+        if np.isnan(dist).any() or fc[["load_kw", "pv_kw"]].isna().any().any():
+            raise RuntimeError(f"profiles do not cover the window of step {k}")
+        return StepData(
+            x0=self.state.temps_c.copy(),
+            soc0=self.state.soc,
+            disturbances=dist,
+            price_per_kwh=p.price_per_kwh[sl].copy(),
+            load_kw=fc["load_kw"].to_numpy(float),
+            pv_kw=fc["pv_kw"].to_numpy(float),
+            temp_min_c=np.tile(p.temp_min_c[band][:, None] + margin, (1, m)),
+            temp_max_c=np.tile(p.temp_max_c[band][:, None] - margin, (1, m)),
+        )
+
+    def advance(self) -> StepRecord:
+        """Solve, apply the first control to the plant with the true disturbance, record."""
+        k, p = self.k, self.profiles
+        data = self.forecast()
+        decision = self.controller.step(self.state, data)
+        if k == 0:
+            self.first_plan, self.first_data = decision.plan, data
+        truth = Disturbance(**{c: float(p.truth.iloc[k][c]) for c in _DIST_FIELDS})
+        fcst = Disturbance(**{c: float(p.forecast.iloc[k][c]) for c in _DIST_FIELDS})
+        meter, nxt = self.plant.step(self.state, decision.control, truth)
+        price = float(p.price_per_kwh[k])
+        rooms = self.state.temps_c[self.structure.thermal.zone_index]
+        lo, hi = p.temp_min_c[k], p.temp_max_c[k]
+        viol = np.maximum(np.nan_to_num(lo - rooms, nan=0.0), 0.0) + np.maximum(
+            np.nan_to_num(rooms - hi, nan=0.0), 0.0
+        )
+        rec = StepRecord(
+            step=k,
+            state=self.state,
+            decision=decision,
+            meter=meter,
+            truth=truth,
+            forecast=fcst,
+            price_per_kwh=price,
+            cost=price * meter.grid_power_kw * self.structure.dt_h,
+            comfort_violation_k=viol,
+        )
+        self.state = nxt
+        self.k += 1
+        return rec
+
+    def run(self, on_step: Callable[[StepRecord], None] | None = None) -> PlantState:
+        """Run to the end; ``on_step`` receives every step's record as it happens."""
+        while self.k < self.n_steps:
+            rec = self.advance()
+            if on_step is not None:
+                on_step(rec)
+        return self.state
+
+
+_DIST_FIELDS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "pv_kw")
