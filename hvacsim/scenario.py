@@ -403,6 +403,13 @@ class PVConfig(_Model):
     )
 
 
+# parameters that a battery model does not use
+_BATTERY_ONLY_FOR = {
+    "paper": {"charge_efficiency", "discharge_efficiency"},
+    "split": {"efficiency"},
+}
+
+
 class BatteryConfig(_Model):
     model: Literal["paper", "split"] = Field("paper", description="battery model")
     capacity_kwh: PosFloat = Field(description="Q_bat [kWh]")
@@ -433,8 +440,7 @@ class BatteryConfig(_Model):
                 f"soc_initial ({self.soc_initial}) must lie in [soc_min, soc_max] = "
                 f"[{self.soc_min}, {self.soc_max}]"
             )
-        wrong = {"paper": {"charge_efficiency", "discharge_efficiency"}, "split": {"efficiency"}}
-        bad = wrong[self.model] & self.model_fields_set
+        bad = _BATTERY_ONLY_FOR[self.model] & self.model_fields_set
         if bad:
             raise ValueError(f"{sorted(bad)} do not apply to battery model '{self.model}'")
         return self
@@ -524,7 +530,11 @@ class Scenario(_Model):
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data with every default filled in (what scenario.resolved.yaml holds)."""
-        return self.model_dump(mode="python")
+        data = self.model_dump(mode="python")
+        if self.battery is not None:  # leave out the other battery model's parameters
+            for key in _BATTERY_ONLY_FOR[self.battery.model]:
+                data["battery"].pop(key)
+        return data
 
 
 # ------------------------------------------------------------------------ loading

@@ -1,0 +1,244 @@
+"""Figures of a run (the paper's Figs. 9, 10 and 12) drawn from trace.csv and plan.csv.
+
+Matplotlib is imported lazily and figures are plain :class:`matplotlib.figure.Figure`
+objects on an Agg canvas: no pyplot global state, no display needed, nothing to close.
+Computation modules never import this one. Times are shown in the scenario's local zone.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+
+FIGURE_FILES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
+DPI = 120
+
+
+def zone_names(df: pd.DataFrame) -> list[str]:
+    """Zones of a trace or plan, from its ``flow_<zone>_kg_s`` columns, in column order."""
+    return [m.group(1) for c in df.columns if (m := re.fullmatch(r"flow_(.+)_kg_s", c))]
+
+
+def _new_figure(nrows: int = 1, **kw: Any) -> tuple[Figure, Any]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(10, 5.5), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(nrows, 1, sharex=True, squeeze=False, **kw)[:, 0]
+
+
+def _times(df: pd.DataFrame, tz: str) -> pd.DatetimeIndex:
+    t = df["time"]
+    if not isinstance(t.dtype, pd.DatetimeTZDtype):
+        t = pd.to_datetime(t, format="ISO8601", utc=True)
+    return pd.DatetimeIndex(t).tz_convert(tz)
+
+
+def _edges(t: pd.DatetimeIndex) -> pd.DatetimeIndex:
+    """Step start times and the end of the last step."""
+    dt = t[-1] - t[-2] if len(t) > 1 else pd.Timedelta(minutes=15)
+    return t.append(pd.DatetimeIndex([t[-1] + dt]))
+
+
+def _steps(ax: Axes, t: pd.DatetimeIndex, y: pd.Series, **kw: Any) -> None:
+    """Plot values held over each step, the last one up to the end of its step."""
+    v = pd.to_numeric(y, errors="coerce").to_numpy(float)
+    ax.plot(_edges(t), np.append(v, v[-1]), drawstyle="steps-post", **kw)
+
+
+def _step_fill(ax: Axes, t: pd.DatetimeIndex, lo: Any, hi: Any, mask: Any, **kw: Any) -> None:
+    """Shade ``lo..hi`` over exactly the steps where ``mask`` holds."""
+    x = _edges(t).repeat(2)[1:-1]  # start and end of each step
+
+    def twice(v: Any) -> np.ndarray:
+        return np.repeat(np.broadcast_to(np.asarray(v, dtype=float), len(t)), 2)
+
+    where = np.repeat(np.asarray(mask, dtype=bool), 2)
+    ax.fill_between(x, twice(lo), twice(hi), where=where, lw=0, **kw)
+
+
+def _format_time(ax: Axes, tz: str) -> None:
+    import matplotlib.dates as mdates
+
+    loc = mdates.AutoDateLocator(tz=tz, minticks=5, maxticks=14)
+    ax.xaxis.set_major_locator(loc)
+    ax.xaxis.set_major_formatter(mdates.ConciseDateFormatter(loc, tz=tz))
+    ax.set_xlabel(f"local time ({tz})")
+    ax.grid(True, alpha=0.3)
+
+
+def temperature_figure(
+    trace: pd.DataFrame, plan: pd.DataFrame | None = None, tz: str = "UTC"
+) -> Figure:
+    """Room temperature of each zone [°C]: closed loop (solid) vs the first solve's plan
+    (dashed), comfort band shaded, outdoor temperature [°C] as a thin grey line."""
+    fig, (ax,) = _new_figure()
+    t = _times(trace, tz)
+    lo, hi = trace["temp_min_c"].astype(float), trace["temp_max_c"].astype(float)
+    shown = [trace["outdoor_temp_c"], lo, hi]
+    for i, z in enumerate(zone_names(trace)):
+        col = f"temp_{z}_c"
+        ax.plot(t, trace[col], color=f"C{i}", lw=1.8, label=f"{z} (closed loop)")
+        shown.append(trace[col])
+        if plan is not None and col in plan:
+            ax.plot(_times(plan, tz), plan[col], f"C{i}--", lw=1.2, label=f"{z} (first plan)")
+            shown.append(plan[col])
+    ax.plot(t, trace["outdoor_temp_c"], color="grey", lw=0.8, label="outdoor")
+    values = pd.concat(shown).astype(float).dropna()
+    ymin, ymax = (values.min(), values.max()) if len(values) else (15.0, 30.0)
+    pad = max(0.5, 0.05 * (ymax - ymin))
+    ymin, ymax = ymin - pad, ymax + pad
+    # A one-sided limit is shaded to the edge of the axes.
+    _step_fill(
+        ax,
+        t,
+        lo.fillna(ymin - 1),
+        hi.fillna(ymax + 1),
+        lo.notna() | hi.notna(),
+        color="tab:blue",
+        alpha=0.12,
+        label="comfort band",
+    )
+    ax.set_ylim(ymin, ymax)
+    ax.set_ylabel("temperature [°C]")
+    ax.set_title("Zone temperatures: closed loop vs first open-loop plan")
+    ax.legend(loc="best", fontsize="small", ncols=2)
+    _format_time(ax, tz)
+    return fig
+
+
+def hvac_figure(trace: pd.DataFrame, tz: str = "UTC") -> Figure:
+    """HVAC electric power [kW] (total, fan, chiller) and supply-air mass flow per zone
+    [kg/s], as step plots of the values held over each step; occupied periods shaded."""
+    fig, (ax_p, ax_f) = _new_figure(2)
+    t = _times(trace, tz)
+    _steps(ax_p, t, trace["hvac_power_kw"], lw=1.8, label="HVAC total")
+    _steps(ax_p, t, trace["fan_power_kw"], lw=1.0, label="fan")
+    _steps(ax_p, t, trace["chiller_power_kw"], lw=1.0, label="chiller")
+    for i, z in enumerate(zone_names(trace)):
+        _steps(ax_f, t, trace[f"flow_{z}_kg_s"], color=f"C{i}", label=z)
+    occupied = trace["occupied"].fillna(0) > 0.5
+    for ax in (ax_p, ax_f):
+        _step_fill(
+            ax,
+            t,
+            0,
+            1,
+            occupied,
+            transform=ax.get_xaxis_transform(),
+            color="tab:green",
+            alpha=0.08,
+            label="occupied",
+        )
+        ax.legend(loc="upper left", fontsize="small")
+        _format_time(ax, tz)
+    ax_p.set_xlabel("")
+    ax_p.set_ylabel("power [kW]")
+    ax_f.set_ylabel("air mass flow [kg/s]")
+    ax_p.set_title("HVAC power and supply-air flow")
+    return fig
+
+
+def power_figure(trace: pd.DataFrame, tz: str = "UTC", currency: str | None = None) -> Figure:
+    """Hourly mean purchased grid power [kW] as bars, used PV [kW], battery power [kW]
+    (>0 charging) and state of charge [-] when there is a battery; price [currency/kWh]
+    in a small lower panel."""
+    fig, (ax, ax_c) = _new_figure(2, gridspec_kw={"height_ratios": [3, 1]})
+    t = _times(trace, tz)
+    hourly = pd.Series(trace["grid_power_kw"].astype(float).to_numpy(), index=t)
+    hourly = hourly.resample("1h").mean()
+    ax.bar(
+        hourly.index,
+        hourly.to_numpy(),
+        width=1 / 24,
+        align="edge",
+        color="tab:grey",
+        alpha=0.5,
+        label="grid purchase (hourly mean)",
+    )
+    pv = trace["pv_kw"].astype(float) - trace["pv_curtailed_kw"].astype(float)
+    if pv.abs().sum() > 0:
+        _steps(ax, t, pv, color="tab:orange", label="PV used")
+    bat, soc = trace["battery_power_kw"].astype(float), trace["soc"].astype(float)
+    if soc.notna().any() or bat.abs().sum() > 0:
+        _steps(ax, t, bat, color="tab:blue", label="battery (>0 charging)")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_ylabel("power [kW]")
+    handles, labels = ax.get_legend_handles_labels()
+    if soc.notna().any():
+        ax_s = ax.twinx()
+        ax_s.plot(t, soc, color="tab:purple", ls=":", lw=1.5, label="SOC")
+        ax_s.set_ylabel("state of charge [-]")
+        ax_s.set_ylim(0, 1.05)
+        h, lab = ax_s.get_legend_handles_labels()
+        handles, labels = handles + h, labels + lab
+    ax.legend(
+        handles,
+        labels,
+        loc="lower left",
+        bbox_to_anchor=(0, 1),
+        ncols=4,
+        fontsize="small",
+        frameon=False,
+    )
+    fig.suptitle("Grid purchase, PV and battery")
+    _steps(ax_c, t, trace["price_per_kwh"], color="tab:red", lw=1)
+    ax_c.set_ylabel(f"price\n[{currency or 'currency'}/kWh]")
+    for a in (ax, ax_c):
+        _format_time(a, tz)
+    ax.set_xlabel("")
+    return fig
+
+
+def _read_csv(path: Path) -> pd.DataFrame:
+    df = pd.read_csv(path)
+    df["time"] = pd.to_datetime(df["time"], format="ISO8601", utc=True)
+    return df
+
+
+def _save_png(fig: Figure, path: Path) -> None:
+    """Save through a temporary file in the same folder and a rename."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
+    os.close(fd)
+    try:
+        fig.savefig(tmp, dpi=DPI, format="png")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def save_run_figures(run_dir: Path | str) -> list[Path]:
+    """Draw the three figures of the run in ``run_dir`` and save them there as PNG files
+    (``FIGURE_FILES``, written atomically); returns their paths."""
+    run_dir = Path(run_dir)
+    trace = _read_csv(run_dir / "trace.csv")
+    if trace.empty:
+        raise ValueError(f"{run_dir / 'trace.csv'} has no rows to plot")
+    plan = _read_csv(run_dir / "plan.csv") if (run_dir / "plan.csv").exists() else None
+    resolved = run_dir / "scenario.resolved.yaml"
+    cfg = (yaml.safe_load(resolved.read_text(encoding="utf-8")) or {}) if resolved.exists() else {}
+    tz = (cfg.get("time") or {}).get("timezone") or "UTC"
+    figures = [
+        temperature_figure(trace, plan, tz),
+        hvac_figure(trace, tz),
+        power_figure(trace, tz, currency=(cfg.get("tariff") or {}).get("currency")),
+    ]
+    paths = []
+    for fig, name in zip(figures, FIGURE_FILES, strict=True):
+        _save_png(fig, run_dir / name)
+        fig.clear()  # not registered with pyplot, so this frees it
+        paths.append(run_dir / name)
+    return paths

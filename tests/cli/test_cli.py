@@ -1,0 +1,137 @@
+"""The command line through Typer's CliRunner: exit codes, messages, files."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import pytest
+from typer.testing import CliRunner
+
+from hvacsim.cli import app
+
+runner = CliRunner()
+
+
+def invoke(*args):
+    return runner.invoke(app, [str(a) for a in args])
+
+
+def test_validate_ok(scenarios_dir):
+    r = invoke("validate", scenarios_dir / "paper-occupancy-2.yaml")
+    assert r.exit_code == 0, r.output
+    assert "96 steps" in r.output
+
+
+def test_every_shipped_scenario_validates(scenarios_dir):
+    files = sorted(scenarios_dir.glob("*.yaml"))
+    assert len(files) >= 8
+    for f in files:
+        r = invoke("validate", f)
+        assert r.exit_code == 0, (f, r.output)
+
+
+@pytest.mark.parametrize(
+    ("override", "fragment", "key"),
+    [
+        ("battery.capcity_kwh=3", "did you mean 'capacity_kwh'", "battery.capcity_kwh"),
+        ("battery.soc_min=0.99", "soc_min (0.99) must not exceed soc_max", "battery"),
+        ("building.nodes.room.capacitance_j_per_k=-1", "greater than 0", "capacitance_j_per_k"),
+        ("controller.horizon=5min", "shorter than one step", None),
+        ("time.timezone=Mars/Olympus", "IANA time zone", "time.timezone"),
+        ("tariff.tou=[['00:00','12:00',0.1]]", "must cover the whole day", "tariff.tou"),
+    ],
+)
+def test_bad_input_exits_2_with_a_clear_message(scenarios_dir, override, fragment, key):
+    r = invoke("validate", scenarios_dir / "paper-occupancy-2.yaml", "--set", override)
+    assert r.exit_code == 2
+    assert fragment in r.output
+    assert "paper-occupancy-2.yaml" in r.output
+    if key:
+        assert key in r.output
+    assert "Traceback" not in r.output
+
+
+def test_yaml_syntax_error_names_the_line(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\ntime: {start: [\n  oops: 1\n")
+    r = invoke("run", bad)
+    assert r.exit_code == 2
+    assert "bad.yaml:" in r.output and "YAML syntax error" in r.output
+    assert "Traceback" not in r.output
+
+
+def test_missing_file(tmp_path):
+    r = invoke("run", tmp_path / "nope.yaml")
+    assert r.exit_code == 2
+    assert "file not found" in r.output
+
+
+def test_run_writes_outputs_and_refuses_to_overwrite(scenarios_dir, tmp_path):
+    out = tmp_path / "run"
+    args = ("run", scenarios_dir / "smoke.yaml", "--out", out, "--no-plots", "-q")
+    args += ("--set", "time.duration=30min", "--set", "controller.horizon=1h")
+    r = invoke(*args)
+    assert r.exit_code == 0, r.output
+    assert "cost" in r.output
+    for name in ("trace.csv", "plan.csv", "kpis.json", "scenario.resolved.yaml", "run.log"):
+        assert (out / name).exists()
+    kpis = json.loads((out / "kpis.json").read_text())
+    assert kpis["steps"] == 2
+    before = (out / "trace.csv").read_bytes()
+    (out / "notes.txt").write_text("mine")
+    r = invoke(*args)
+    assert r.exit_code == 2
+    assert "--force" in r.output
+    assert (out / "trace.csv").read_bytes() == before
+    r = invoke(*args, "--force")
+    assert r.exit_code == 0, r.output
+    assert (out / "notes.txt").read_text() == "mine"  # not ours: left alone
+
+
+def test_plot_redraws_figures(smoke_run, tmp_path):
+    _, result = smoke_run
+    copy = tmp_path / "copy"
+    shutil.copytree(result.out_dir, copy)
+    for f in copy.glob("fig_*.png"):
+        f.unlink()
+    r = invoke("plot", copy)
+    assert r.exit_code == 0, r.output
+    assert len(list(copy.glob("fig_*.png"))) == 3
+
+
+def test_export_problem(scenarios_dir, smoke_run, tmp_path):
+    sc, result = smoke_run
+    out = tmp_path / "problem.json"
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", out)
+    assert r.exit_code == 0, r.output
+    p = json.loads(out.read_text())
+    w = p["horizon_steps"]
+    assert w == 12 and p["dt_s"] == 900.0
+    assert len(p["A"]) == len(p["node_names"]) == 7
+    assert len(p["d_forecast"]) == w and len(p["temp_max_c"]) == w
+    kpis = json.loads((result.out_dir / "kpis.json").read_text())
+    assert p["objective_value"] == pytest.approx(kpis["first_solve_objective"], abs=1e-9)
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", out)
+    assert r.exit_code == 2 and "--force" in r.output
+
+
+def test_export_later_step(scenarios_dir, smoke_run, tmp_path):
+    _, result = smoke_run
+    out = tmp_path / "p3.json"
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", out, "--step", 3)
+    assert r.exit_code == 0, r.output
+    p = json.loads(out.read_text())
+    import pandas as pd
+
+    trace = pd.read_csv(result.out_dir / "trace.csv")
+    assert p["x0"][-1] == pytest.approx(trace.temp_room_c[3], abs=1e-12)
+    assert p["objective_value"] == pytest.approx(trace.objective[3], rel=1e-6, abs=1e-9)
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", tmp_path / "x.json", "--step", 99)
+    assert r.exit_code == 2 and "--step" in r.output
+
+
+def test_doctor():
+    r = invoke("doctor")
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.output)["status"] == "optimal"
