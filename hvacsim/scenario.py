@@ -1,9 +1,10 @@
 """The scenario file: one declarative schema, validated once at the door.
 
 Every field carries its unit in its name. Unknown keys are errors. After
-validation a :class:`Scenario` is immutable; :func:`load_scenario` is the only way
-in from a file and reports every problem as a :class:`~hvacsim.errors.ScenarioError`
-that names the file, the key path and (where known) the YAML line.
+validation a :class:`Scenario` is frozen (its fields cannot be reassigned);
+:func:`load_scenario` is the only way in from a file. It reports every problem as a
+:class:`~hvacsim.errors.ScenarioError` that names the file, the key path and (where
+known) the YAML line.
 """
 
 from __future__ import annotations
@@ -81,10 +82,18 @@ def parse_clock(text: str) -> int:
     return 60 * h + m
 
 
+_DURATION = re.compile(r"^\s*(\d+(\.\d*)?\s*[a-zA-Z]+\s*)+$")
+_DAYS = re.compile(r"(?<=\d)\s*d(?:ays?)?\b")  # '1d' -> '1D' (pandas deprecates 'd')
+
+
 def parse_duration(text: str) -> pd.Timedelta:
     """A positive duration such as '15min', '24h', '1d'."""
+    if not isinstance(text, str) or not _DURATION.match(text):
+        raise ValueError(
+            f"expected a duration with a unit, such as '15min' or '24h', found {text!r}"
+        )
     try:
-        td = pd.Timedelta(text)
+        td = pd.Timedelta(_DAYS.sub("D", text.strip()))
     except (ValueError, TypeError):
         raise ValueError(f"expected a duration such as '15min' or '24h', found {text!r}") from None
     if pd.isna(td) or td <= pd.Timedelta(0):

@@ -17,7 +17,7 @@ import pandas as pd
 
 from hvacsim.errors import DataError
 
-_OFFSET = re.compile(r"(Z|[+-]\d\d:?\d\d)$")
+_OFFSET = re.compile(r"(?:Z|[+-]\d\d:?\d\d)$")
 INTERPOLATED = ("outdoor_temp_c",)
 
 
@@ -54,7 +54,8 @@ def read_csv_series(
             "ISO 8601 with an offset, e.g. 2026-07-15T00:00-07:00"
         )
     try:
-        t = pd.DatetimeIndex(pd.to_datetime(times, utc=True, format="ISO8601"))
+        # nanosecond resolution throughout, so that .asi8 values compare and convert as ns
+        t = pd.DatetimeIndex(pd.to_datetime(times, utc=True, format="ISO8601")).as_unit("ns")
     except (ValueError, TypeError) as exc:
         raise fail(f"unparsable time ({exc})") from None
     values = df[columns].apply(pd.to_numeric, errors="coerce")
@@ -90,7 +91,7 @@ def read_csv_series(
         )
     values.index = t
     out = pd.DataFrame(index=index)
-    grid = index.tz_convert("UTC")
+    grid = index.tz_convert("UTC").as_unit("ns")
     for col in columns:
         series = values[col]
         if col in INTERPOLATED:

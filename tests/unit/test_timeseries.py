@@ -1,0 +1,225 @@
+"""CSV time series: validation messages and resampling onto the scenario's steps.
+
+Expected values are worked out by hand from the small files written here.
+"""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from numpy.testing import assert_allclose
+
+from hvacsim.errors import DataError, ScenarioError
+from hvacsim.io.timeseries import read_csv_series
+
+TZ = "America/Los_Angeles"
+STEP = pd.Timedelta("15min")
+KEY = "weather.csv"
+COLS = ["outdoor_temp_c", "solar_w_m2"]
+HEADER = "time,outdoor_temp_c,solar_w_m2"
+
+
+def run_index(n: int = 4) -> pd.DatetimeIndex:
+    """Step starts 00:00, 00:15, … local time on 2026-07-15 (PDT, UTC−7)."""
+    return pd.date_range("2026-07-15 00:00", periods=n, freq="15min", tz=TZ)
+
+
+def sample_times(n: int, freq: str = "5min", start: str = "2026-07-15 00:00"):
+    return pd.date_range(start, periods=n, freq=freq, tz=TZ)
+
+
+def weather_rows(times, temp=lambda k: 20.0 + 0.1 * k, solar=lambda k: 10.0 * k):
+    return [f"{t.isoformat()},{temp(k)},{solar(k)}" for k, t in enumerate(times)]
+
+
+def write(tmp_path: Path, name: str, lines: list[str]) -> Path:
+    p = tmp_path / name
+    p.write_text("\n".join(lines) + "\n")
+    return p
+
+
+def read(path: Path, columns=COLS, index=None, step=STEP):
+    return read_csv_series(
+        str(path), list(columns), run_index() if index is None else index, step, KEY
+    )
+
+
+def expect_error(path: Path, *fragments: str, columns=COLS, index=None) -> DataError:
+    with pytest.raises(DataError) as info:
+        read(path, columns, index)
+    err = info.value
+    assert isinstance(err, ScenarioError)
+    text = str(err)
+    assert str(path) in text
+    assert f"key '{KEY}'" in text
+    assert err.file == str(path)
+    assert err.key == KEY
+    for frag in fragments:
+        assert frag in text, f"{frag!r} not in {text!r}"
+    return err
+
+
+# ------------------------------------------------------------------ valid files
+def test_temperature_taken_at_step_start_with_utc_offset_times(tmp_path):
+    # 13 samples every 5 min, 00:00–01:00 local, written with a +00:00 offset
+    times = sample_times(13).tz_convert("UTC")
+    p = write(tmp_path, "w.csv", [HEADER, *weather_rows(times)])
+    out = read(p, ["outdoor_temp_c"])
+    assert out.index.equals(run_index())
+    # steps start at samples 0, 3, 6, 9: 20 + 0.1 k
+    assert_allclose(out["outdoor_temp_c"], [20.0, 20.3, 20.6, 20.9], rtol=0, atol=1e-12)
+
+
+def test_temperature_linearly_interpolated_between_samples(tmp_path):
+    # samples at 23:57:30 + 5 k min with value k²: each step start lies halfway
+    # between samples k and k+1 (k = 0, 3, 6, 9) → (k² + (k+1)²)/2
+    times = sample_times(20, start="2026-07-14 23:57:30")
+    lines = ["time,outdoor_temp_c", *[f"{t.isoformat()},{k * k}" for k, t in enumerate(times)]]
+    out = read(write(tmp_path, "t.csv", lines), ["outdoor_temp_c"])
+    assert_allclose(out["outdoor_temp_c"], [0.5, 12.5, 42.5, 90.5], rtol=0, atol=1e-9)
+
+
+def test_times_in_another_offset_are_converted(tmp_path):
+    # the same instants written as +02:00 wall-clock times
+    times = sample_times(13).tz_convert("Europe/Paris")
+    assert times[0].isoformat().endswith("+02:00")
+    out = read(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), ["outdoor_temp_c"])
+    assert_allclose(out["outdoor_temp_c"], [20.0, 20.3, 20.6, 20.9], rtol=0, atol=1e-12)
+
+
+def test_powers_averaged_over_the_step(tmp_path):
+    # solar_w_m2 = 10 k; step j averages samples 3j, 3j+1, 3j+2 → 10 (3j + 1)
+    times = sample_times(13)
+    out = read(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]))
+    assert_allclose(out["solar_w_m2"], [10.0, 40.0, 70.0, 100.0], rtol=0, atol=1e-12)
+    assert_allclose(out["outdoor_temp_c"], [20.0, 20.3, 20.6, 20.9], rtol=0, atol=1e-12)
+
+
+def test_file_that_exactly_covers_the_run_is_accepted(tmp_path):
+    # the last step [00:45, 01:00) needs samples up to 00:55 with a 5-min spacing
+    times = sample_times(12)
+    out = read(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]))
+    assert_allclose(out["solar_w_m2"], [10.0, 40.0, 70.0, 100.0], rtol=0, atol=1e-12)
+
+
+def test_samples_at_the_step_spacing(tmp_path):
+    # one sample per step: the values are taken as they are
+    times = sample_times(4, "15min")
+    out = read(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]))
+    assert_allclose(out["solar_w_m2"], [0.0, 10.0, 20.0, 30.0], rtol=0, atol=1e-12)
+
+
+def test_nanosecond_index_gives_same_result(tmp_path):
+    times = sample_times(13)
+    p = write(tmp_path, "w.csv", [HEADER, *weather_rows(times)])
+    out = read(p, ["outdoor_temp_c"], index=run_index().as_unit("ns"))
+    assert_allclose(out["outdoor_temp_c"], [20.0, 20.3, 20.6, 20.9], rtol=0, atol=1e-12)
+
+
+def test_no_user_warning(tmp_path):
+    p = write(tmp_path, "w.csv", [HEADER, *weather_rows(sample_times(13))])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        read(p, ["outdoor_temp_c"])
+    assert [str(w.message) for w in caught if issubclass(w.category, UserWarning)] == []
+
+
+# ------------------------------------------------------------------------ errors
+def test_missing_column(tmp_path):
+    p = write(tmp_path, "w.csv", ["time,outdoor_temp_c", "2026-07-15T00:00-07:00,20"])
+    expect_error(p, "missing column", "solar_w_m2")
+
+
+def test_missing_time_column(tmp_path):
+    p = write(tmp_path, "w.csv", ["when,outdoor_temp_c,solar_w_m2", "x,1,2"])
+    expect_error(p, "missing column", "'time'")
+
+
+def test_nan_value(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    lines[3] = lines[3].rsplit(",", 1)[0] + ","  # data row 2 (file row 4): empty solar
+    expect_error(write(tmp_path, "w.csv", lines), "row 4", "missing or non-numeric")
+
+
+def test_non_numeric_value(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    lines[6] = lines[6].split(",")[0] + ",warm,0"  # file row 7
+    expect_error(write(tmp_path, "w.csv", lines), "row 7", "missing or non-numeric")
+
+
+def test_naive_timestamps(tmp_path):
+    times = sample_times(13).tz_localize(None)
+    lines = [HEADER, *weather_rows(times)]
+    assert "+" not in lines[1] and lines[1].count("-") == 2
+    expect_error(write(tmp_path, "w.csv", lines), "row 2", "no UTC offset")
+
+
+def test_one_naive_timestamp_among_aware_ones(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    lines[5] = lines[5].replace("-07:00", "", 1)  # file row 6
+    expect_error(write(tmp_path, "w.csv", lines), "row 6", "no UTC offset")
+
+
+def test_duplicate_timestamp(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    lines.insert(3, lines[2])  # 00:05 twice
+    expect_error(write(tmp_path, "w.csv", lines), "duplicate timestamp", "07:05:00")
+
+
+def test_unsorted(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    lines[3], lines[4] = lines[4], lines[3]  # data rows 2 and 3 swapped
+    # data row 3 (00:10) is the first one earlier than its predecessor: file row 5
+    expect_error(write(tmp_path, "w.csv", lines), "not sorted", "row 5")
+
+
+def test_uneven_spacing_gap(tmp_path):
+    lines = [HEADER, *weather_rows(sample_times(13))]
+    del lines[5]  # drop 00:20; 00:25 (07:25 UTC) follows a 10-min gap
+    expect_error(write(tmp_path, "w.csv", lines), "uneven spacing", "07:25:00+00:00")
+
+
+def test_spacing_that_does_not_divide_the_step(tmp_path):
+    times = sample_times(20, "7min")
+    expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "does not divide")
+
+
+def test_spacing_message_quotes_the_real_spacing(tmp_path):
+    times = sample_times(20, "7min")
+    err = expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "does not divide")
+    assert str(pd.Timedelta("7min")) in err.message
+
+
+def test_data_too_short(tmp_path):
+    times = sample_times(9)  # 00:00–00:40, the run needs data to 00:55
+    err = expect_error(
+        write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "data cover", "needs"
+    )
+    assert "07:40:00+00:00" in err.message  # the last sample, in UTC
+
+
+def test_data_starting_too_late(tmp_path):
+    times = sample_times(13, start="2026-07-15 00:05")
+    expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "data cover")
+
+
+def test_powers_not_aligned_with_steps(tmp_path):
+    times = sample_times(20, start="2026-07-14 23:57:30")
+    expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "not aligned")
+
+
+def test_header_only(tmp_path):
+    expect_error(write(tmp_path, "w.csv", [HEADER]), "header but no rows")
+
+
+def test_zero_bytes(tmp_path):
+    p = tmp_path / "w.csv"
+    p.write_bytes(b"")
+    expect_error(p, "header row")
+
+
+def test_file_not_found(tmp_path):
+    expect_error(tmp_path / "absent.csv", "file not found")
