@@ -81,9 +81,17 @@ def test_hvac_off_in_pattern_1_cool_night(paper_runs, config):
 @pytest.mark.parametrize("pattern", PATTERNS)
 @pytest.mark.parametrize("config", ("battery", "full"))
 def test_battery_charges_cheap_and_discharges_in_the_peak(paper_runs, pattern, config):
+    """The battery charges on cheap energy (the lowest price, or PV surplus when nothing is
+    bought) and discharges in the 17:00-21:00 peak."""
     _, _, t = paper_runs[pattern, config]
     hour = t.time.dt.tz_convert("America/Los_Angeles").dt.hour
-    cheap = t.price_per_kwh == t.price_per_kwh.min()
+    free = (t.grid_power_kw < 1e-6) & (t.pv_kw > 0)
+    cheapest = t.price_per_kwh == t.price_per_kwh.min()
     peak = (hour >= 17) & (hour < 21)
-    assert t.battery_power_kw[cheap].clip(lower=0).sum() * 0.25 > 1.0  # kWh charged
-    assert t.battery_power_kw[peak].sum() * 0.25 < -0.5  # net kWh discharged
+    charged = t.battery_power_kw.clip(lower=0)
+    assert charged[cheapest | free].sum() * 0.25 > 1.0  # kWh
+    # energy-weighted price of what was charged (PV surplus counts as free) is below the
+    # day's mean price (0.138 $/kWh for this tariff), far below the peak price
+    paid = t.price_per_kwh.where(~free, 0.0)
+    assert (charged * paid).sum() / charged.sum() < t.price_per_kwh.mean()
+    assert t.battery_power_kw[peak].sum() * 0.25 < -0.5  # net kWh discharged in the peak
