@@ -467,10 +467,20 @@ class SolverConfig(_Model):
     options: dict[str, float | int | str] = Field(
         default_factory=lambda: {"tol": 1e-8}, description="Ipopt options"
     )
+    reuse_nlp: bool = Field(
+        True,
+        description="cyipopt only: build the solver's view of the model once per run and "
+        "update its data in place each step (false: Pyomo writes the model out every solve)",
+    )
 
 
 class ControllerConfig(_Model):
     kind: Literal["nl-empc"] = Field("nl-empc", description="controller")
+    forecast: Literal["noisy", "perfect"] = Field(
+        "noisy",
+        description="what the controller is told: the forecast (noisy) or the true "
+        "disturbances (perfect)",
+    )
     horizon: str = Field("24h", description="prediction window W")
     horizon_mode: Literal["receding", "shrinking"] = Field("receding")
     comfort_penalty_per_kh: PosFloat = Field(

@@ -8,9 +8,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hvacsim.controllers.nl_empc import NLEMPC, Decision
+from hvacsim.controllers import Decision, make_controller
 from hvacsim.mpc.problem import BatteryParams, Plan, StepData, Structure
-from hvacsim.mpc.solver import IpoptSolver
 from hvacsim.physics import rc_network
 from hvacsim.plant import Disturbance, Meter, Plant, PlantState
 from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
@@ -86,17 +85,15 @@ class StepRecord:
 class ClosedLoop:
     """A scenario's receding-horizon simulation, advanced one step at a time."""
 
-    def __init__(self, scenario: Scenario, solver: IpoptSolver | None = None) -> None:
+    def __init__(self, scenario: Scenario, solver=None) -> None:
         self.scenario = scenario
         self.structure = structure_of(scenario)
         self.profiles: Profiles = build_profiles(scenario)
+        # what the controller is told: the forecast, or the truth itself
+        perfect = scenario.controller.forecast == "perfect"
+        self.told = self.profiles.truth if perfect else self.profiles.forecast
         self.plant = Plant(self.structure)
-        cfg = scenario.controller.solver
-        self.controller = NLEMPC(
-            self.structure,
-            solver or IpoptSolver(cfg.name, cfg.options),
-            warm_start=scenario.controller.warm_start,
-        )
+        self.controller = make_controller(scenario, self.structure, solver)
         bat = scenario.battery
         self.state = PlantState(
             np.array(scenario.building.initial_temps_c(), dtype=float),
@@ -116,7 +113,7 @@ class ClosedLoop:
         """The controller's view at the current step: measured state and forecast."""
         k, w, p = self.k, self.window(), self.profiles
         sl = slice(k, k + w)
-        fc = p.forecast.iloc[sl]
+        fc = self.told.iloc[sl]
         m = len(self.structure.supply_air_temp_c)
         band = slice(k + 1, k + w + 1)
         dist = fc[list(DISTURBANCE_COLUMNS)].to_numpy(float)
@@ -142,7 +139,7 @@ class ClosedLoop:
         if k == 0:
             self.first_plan, self.first_data = decision.plan, data
         truth = Disturbance(**{c: float(p.truth.iloc[k][c]) for c in _DIST_FIELDS})
-        fcst = Disturbance(**{c: float(p.forecast.iloc[k][c]) for c in _DIST_FIELDS})
+        fcst = Disturbance(**{c: float(self.told.iloc[k][c]) for c in _DIST_FIELDS})
         meter, nxt = self.plant.step(self.state, decision.control, truth)
         price = float(p.price_per_kwh[k])
         rooms = self.state.temps_c[self.structure.thermal.zone_index]

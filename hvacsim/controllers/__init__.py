@@ -1,1 +1,30 @@
 """Controllers: each maps (measured state, forecast) to the control of the step."""
+
+from __future__ import annotations
+
+from hvacsim.controllers.base import Controller, Decision
+from hvacsim.mpc.problem import Structure
+from hvacsim.scenario import Scenario
+
+
+def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Controller:
+    """The controller that ``controller.kind`` names.
+
+    solver: an :class:`~hvacsim.mpc.solver.IpoptSolver` to use instead of the one the
+    scenario configures (tests inject failing solvers this way).
+    """
+    kind = scenario.controller.kind
+    if kind == "nl-empc":
+        from hvacsim.controllers.nl_empc import NLEMPC
+        from hvacsim.mpc.solver import IpoptSolver
+
+        cfg = scenario.controller.solver
+        return NLEMPC(
+            structure,
+            solver or IpoptSolver(cfg.name, cfg.options),
+            warm_start=scenario.controller.warm_start,
+        )
+    raise ValueError(f"unknown controller kind {kind!r}")
+
+
+__all__ = ["Controller", "Decision", "make_controller"]

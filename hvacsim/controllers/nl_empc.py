@@ -11,11 +11,11 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import brentq
 
+from hvacsim.controllers.base import Decision
 from hvacsim.mpc import model as mpc_model
 from hvacsim.mpc.problem import Plan, StepData, Structure
 from hvacsim.mpc.solver import IpoptSolver, SolveResult
@@ -23,21 +23,6 @@ from hvacsim.physics import hvac
 from hvacsim.plant import Control, PlantState
 
 log = logging.getLogger(__name__)
-
-
-@dataclass(frozen=True)
-class Decision:
-    control: Control
-    plan: Plan | None  # the solve's plan (None when it fell back)
-    status: str  # 'optimal', 'acceptable', 'fallback-shifted-plan: …', 'fallback-safe-rule: …'
-    iterations: int | None
-    objective: float
-    solve_time_s: float  # wall time of the whole controller step [s]
-    solver_time_s: float  # wall time of the solver call alone [s]
-
-    @property
-    def failed(self) -> bool:
-        return self.status.startswith("fallback")
 
 
 def safe_rule(st: Structure, state: PlantState, data: StepData) -> Control:
