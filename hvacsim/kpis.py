@@ -48,6 +48,7 @@ def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dic
         "solver_failures": int(status.str.startswith("fallback").sum()),
         "solver_acceptable": int((status == "acceptable").sum()),
         "solve_time_s": _stats(trace["solve_time_s"]),
+        "ipopt_time_s": _stats(pd.to_numeric(trace["ipopt_time_s"], errors="coerce")),
         "iterations": {
             "median": float(iters.median()) if len(iters) else float("nan"),
             "max": int(iters.max()) if len(iters) else 0,

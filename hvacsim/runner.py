@@ -54,6 +54,7 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
         objective=rec.decision.objective,
         solve_time_s=rec.decision.solve_time_s,
         solver_time_s=rec.decision.solver_time_s,
+        ipopt_time_s=rec.decision.ipopt_time_s,
         solver_status=rec.decision.status,
         iterations=rec.decision.iterations,
     )

@@ -18,6 +18,7 @@ class Decision:
     objective: float
     solve_time_s: float  # wall time of the whole controller step [s]
     solver_time_s: float  # wall time of the solver call alone [s]
+    ipopt_time_s: float | None = None  # of which inside Ipopt, without model callbacks [s]
 
     @property
     def failed(self) -> bool:

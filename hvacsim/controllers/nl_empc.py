@@ -100,6 +100,7 @@ class NLEMPC:
             objective=objective,
             solve_time_s=time.perf_counter() - t0,
             solver_time_s=result.wall_time_s,
+            ipopt_time_s=result.ipopt_time_s,
         )
 
 

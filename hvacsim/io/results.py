@@ -98,6 +98,7 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
         "objective",
         "solve_time_s",
         "solver_time_s",
+        "ipopt_time_s",
         "solver_status",
         "iterations",
     ]

@@ -34,16 +34,18 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     mdl.Z = pyo.RangeSet(0, m - 1)
     mdl.D = pyo.RangeSet(0, 2)
 
-    # ---- data (mutable parameters)
-    mdl.x0 = pyo.Param(mdl.N, mutable=True, initialize=20.0)
-    mdl.d = pyo.Param(mdl.K, mdl.D, mutable=True, initialize=0.0)
-    mdl.price = pyo.Param(mdl.K, mutable=True, initialize=0.0)
-    mdl.pload = pyo.Param(mdl.K, mutable=True, initialize=0.0)
-    mdl.pv = pyo.Param(mdl.K, mutable=True, initialize=0.0)
-    mdl.tmin = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
-    mdl.tmax = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
-    mdl.wmin = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)  # 1 = band active
-    mdl.wmax = pyo.Param(mdl.J1, mdl.Z, mutable=True, initialize=0.0)
+    # ---- data: variables held by equal bounds (Ipopt treats them as parameters), so that
+    # a solver interface that keeps the model's NLP from step to step sees new data
+    mdl.data_names = []
+    _data(mdl, "x0", mdl.N)
+    _data(mdl, "d", mdl.K, mdl.D)
+    _data(mdl, "price", mdl.K)
+    _data(mdl, "pload", mdl.K)
+    _data(mdl, "pv", mdl.K)
+    _data(mdl, "tmin", mdl.J1, mdl.Z)
+    _data(mdl, "tmax", mdl.J1, mdl.Z)
+    _data(mdl, "wmin", mdl.J1, mdl.Z)  # 1 = the band has this limit at that step
+    _data(mdl, "wmax", mdl.J1, mdl.Z)
 
     # ---- variables
     umin, umax = st.flow_min_kg_s, st.flow_max_kg_s
@@ -97,7 +99,7 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     # ---- battery
     bat = st.battery
     if bat is not None:
-        mdl.soc0 = pyo.Param(mutable=True, initialize=bat.soc_min)
+        _data(mdl, "soc0")
         # SOC bounds on the predicted states only: the measured SOC is what it is
         mdl.soc = pyo.Var(
             mdl.J,
@@ -174,23 +176,36 @@ def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
     if data.horizon_steps != W:
         raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
     for i, val in enumerate(data.x0):
-        mdl.x0[i] = float(val)
+        _put(mdl.x0[i], val)
     for k in range(W):
-        mdl.price[k] = float(data.price_per_kwh[k])
-        mdl.pload[k] = float(data.load_kw[k])
-        mdl.pv[k] = float(data.pv_kw[k])
+        _put(mdl.price[k], data.price_per_kwh[k])
+        _put(mdl.pload[k], data.load_kw[k])
+        _put(mdl.pv[k], data.pv_kw[k])
         for e in range(3):
-            mdl.d[k, e] = float(data.disturbances[k, e])
+            _put(mdl.d[k, e], data.disturbances[k, e])
         for z in range(data.temp_min_c.shape[1]):
             lo, hi = data.temp_min_c[k, z], data.temp_max_c[k, z]
-            mdl.wmin[k + 1, z] = 0.0 if np.isnan(lo) else 1.0
-            mdl.tmin[k + 1, z] = 0.0 if np.isnan(lo) else float(lo)
-            mdl.wmax[k + 1, z] = 0.0 if np.isnan(hi) else 1.0
-            mdl.tmax[k + 1, z] = 0.0 if np.isnan(hi) else float(hi)
+            _put(mdl.wmin[k + 1, z], 0.0 if np.isnan(lo) else 1.0)
+            _put(mdl.tmin[k + 1, z], 0.0 if np.isnan(lo) else lo)
+            _put(mdl.wmax[k + 1, z], 0.0 if np.isnan(hi) else 1.0)
+            _put(mdl.tmax[k + 1, z], 0.0 if np.isnan(hi) else hi)
     if st.battery is not None:
         if data.soc0 is None:
             raise ValueError("the model has a battery but the step data no SOC")
-        mdl.soc0 = float(data.soc0)
+        _put(mdl.soc0, data.soc0)
+
+
+def _data(mdl: pyo.ConcreteModel, name: str, *index) -> None:
+    """Declare a data item: a variable whose bounds hold it at its value."""
+    mdl.add_component(name, pyo.Var(*index, bounds=(0.0, 0.0), initialize=0.0))
+    mdl.data_names.append(name)
+
+
+def _put(var, value: float) -> None:
+    value = float(value)
+    var.setlb(value)
+    var.setub(value)
+    var.set_value(value, skip_validation=True)
 
 
 def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Plan | None) -> None:
@@ -229,7 +244,7 @@ def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Pla
             mdl.s[j, z] = max(0.0, float(slack[j, z]))
     if st.battery is not None:
         bat = st.battery
-        mdl.soc[0] = float(data.soc0)
+        mdl.soc[0] = float(data.soc0)  # the measured SOC (the constraint holds it there)
         for j in range(1, W + 1):
             mdl.soc[j] = float(np.clip(soc[j], bat.soc_min, bat.soc_max))
         for k in range(W):

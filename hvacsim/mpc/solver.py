@@ -1,4 +1,21 @@
-"""Solving the MPC model with Ipopt through Pyomo, and checking the outcome."""
+"""Solving a Pyomo model with Ipopt, and checking the outcome.
+
+Two interfaces:
+
+- ``cyipopt`` (default): Ipopt in process. PyNumero turns the Pyomo model into an NLP
+  (an NL file read by the AMPL solver library) and cyipopt calls Ipopt on it. When the
+  model declares its data as variables held by equal bounds (``mdl.data_names``, as
+  :func:`hvacsim.mpc.model.build_model` does) and ``reuse_nlp`` is on, the NLP is
+  built once per model and each solve only copies the new data bounds and the initial
+  point into it. Otherwise it is built anew for every solve.
+- ``ipopt``: Pyomo's interface to an ``ipopt`` executable, for users who have one.
+
+In both, named Pyomo expressions are written inline rather than as AMPL "defined
+variables": with defined variables that depend on bound-fixed data variables,
+PyNumero's Jacobian came out wrong (entries of 0 where finite differences give −7.6),
+and Ipopt converged to a worse point. tests/unit/test_mpc_model.py checks the
+Jacobian against finite differences.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +25,9 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
 import pyomo.environ as pyo
+from pyomo.contrib.pynumero.interfaces.cyipopt_interface import CyIpoptNLP
 from pyomo.opt import TerminationCondition
 
 from hvacsim.errors import SolverUnavailableError
@@ -19,6 +38,31 @@ logging.getLogger("cyipopt").setLevel(logging.WARNING)  # it logs a line per pro
 PYNUMERO_LIBRARY = "libpynumero_ASL.so"
 # Ipopt outcomes whose point can be used: optimal, or the acceptable-level stop.
 USABLE = {"optimal", "acceptable"}
+NL_OPTIONS = {"export_defined_variables": False}
+
+# Ipopt's ApplicationReturnStatus codes, named as Pyomo's termination conditions
+_IPOPT_STATUS = {
+    0: "optimal",
+    1: "acceptable",
+    2: str(TerminationCondition.infeasible),
+    3: str(TerminationCondition.minStepLength),
+    4: str(TerminationCondition.unbounded),
+    5: str(TerminationCondition.userInterrupt),
+    6: str(TerminationCondition.feasible),
+    -1: str(TerminationCondition.maxIterations),
+    -2: str(TerminationCondition.noSolution),
+    -3: str(TerminationCondition.solverFailure),
+    -4: str(TerminationCondition.maxTimeLimit),
+    -5: str(TerminationCondition.maxTimeLimit),
+    -10: str(TerminationCondition.invalidProblem),
+    -11: str(TerminationCondition.invalidProblem),
+    -12: str(TerminationCondition.error),
+    -13: str(TerminationCondition.internalSolverError),
+    -100: str(TerminationCondition.internalSolverError),
+    -101: str(TerminationCondition.error),
+    -102: str(TerminationCondition.resourceInterrupt),
+    -199: str(TerminationCondition.internalSolverError),
+}
 
 
 def pynumero_library() -> Path | None:
@@ -45,15 +89,17 @@ def ensure_pynumero() -> None:
 class SolveResult:
     """The outcome of one solve.
 
-    status: 'optimal', 'acceptable' or the failure's name; iterations: Ipopt's
-    count (None where the interface does not report it); wall_time_s: the solver
-    call's wall time [s].
+    status: 'optimal', 'acceptable' or the failure's name; iterations: Ipopt's count
+    (None where the interface does not report it); wall_time_s: the solver call's wall
+    time [s]; ipopt_time_s: the part of it spent inside Ipopt itself, i.e. without the
+    Python callbacks that evaluate the model (None where not measured) [s].
     """
 
     status: str
     message: str
     iterations: int | None
     wall_time_s: float
+    ipopt_time_s: float | None = None
 
     @property
     def usable(self) -> bool:
@@ -61,70 +107,158 @@ class SolveResult:
 
 
 class IpoptSolver:
-    """Ipopt through Pyomo's in-process interface ('cyipopt') or its executable ('ipopt')."""
+    """Ipopt in process ('cyipopt') or through an executable ('ipopt')."""
 
-    def __init__(self, name: str = "cyipopt", options: dict | None = None) -> None:
+    def __init__(
+        self, name: str = "cyipopt", options: dict | None = None, reuse_nlp: bool = True
+    ) -> None:
         self.name = name
         self.options = dict(options or {})
+        self.reuse_nlp = reuse_nlp
         if name == "cyipopt":
             ensure_pynumero()
-        self._solver = pyo.SolverFactory(name)
-        if not self._solver.available(exception_flag=False):
-            hint = (
-                "install hvacsim with `make install`"
-                if name == "cyipopt"
-                else "put an `ipopt` executable on PATH or use controller.solver.name: cyipopt"
-            )
-            raise SolverUnavailableError(f"solver {name!r} is not available: {hint}")
+            import cyipopt  # noqa: F401  (fail here, not in the first solve)
+        elif name == "ipopt":
+            self._solver = pyo.SolverFactory("ipopt")
+            if not self._solver.available(exception_flag=False):
+                raise SolverUnavailableError(
+                    "solver 'ipopt' is not available: put an `ipopt` executable on PATH "
+                    "or use controller.solver.name: cyipopt"
+                )
+        else:
+            raise SolverUnavailableError(f"unknown solver {name!r}; use cyipopt or ipopt")
 
     def solve(self, mdl: pyo.ConcreteModel) -> SolveResult:
-        counter = {"iterations": 0}
-        kwargs: dict = {"load_solutions": False}
-        if self.name == "cyipopt":
-
-            def count(
-                nlp,
-                problem,
-                alg_mod,
-                iter_count,
-                obj_value,
-                inf_pr,
-                inf_du,
-                mu,
-                d_norm,
-                regularization_size,
-                alpha_du,
-                alpha_pr,
-                ls_trials,
-            ):
-                counter["iterations"] = int(iter_count)
-                return True
-
-            kwargs["intermediate_callback"] = count
-            kwargs["options"] = self.options
-        else:
-            kwargs["options"] = self.options
+        """Solve from the model's current values; load the solution if it is usable."""
         t0 = time.perf_counter()
         try:
-            results = self._solver.solve(mdl, **kwargs)
+            if self.name == "cyipopt":
+                return self._session(mdl).solve(self.options)
+            return self._solve_executable(mdl)
         except Exception as exc:  # a solver that raises must not end the run
             log.warning("solver raised %s: %s", type(exc).__name__, exc)
             return SolveResult(
                 "error", f"{type(exc).__name__}: {exc}", None, time.perf_counter() - t0
             )
+
+    def _session(self, mdl: pyo.ConcreteModel) -> NlpSession:
+        reusable = self.reuse_nlp and hasattr(mdl, "data_names")
+        if not reusable:
+            return NlpSession(mdl)
+        session = getattr(mdl, "_hvacsim_nlp_session", None)
+        if session is None:
+            session = NlpSession(mdl)
+            mdl._hvacsim_nlp_session = session
+        return session
+
+    def _solve_executable(self, mdl: pyo.ConcreteModel) -> SolveResult:
+        t0 = time.perf_counter()
+        results = self._solver.solve(
+            mdl, options=self.options, load_solutions=False, io_options=NL_OPTIONS
+        )
         wall = time.perf_counter() - t0
         tc = results.solver.termination_condition
-        message = results.solver.message
-        if isinstance(message, bytes):
-            message = message.decode(errors="replace")
-        message = str(message or "")
+        message = str(results.solver.message or "")
         if tc == TerminationCondition.optimal:
             status = "optimal"
-        elif tc == TerminationCondition.feasible and "Acceptable" in message:
+        elif tc == TerminationCondition.feasible and "acceptable" in message.lower():
             status = "acceptable"
         else:
             status = str(tc)
         if status in USABLE:
             mdl.solutions.load_from(results)
-        iterations = counter["iterations"] if self.name == "cyipopt" else None
-        return SolveResult(status, message, iterations, wall)
+        return SolveResult(status, message, None, wall)
+
+
+class NlpSession:
+    """A model's NLP as PyNumero sees it, with cyipopt to solve it.
+
+    Data that the model declares in ``mdl.data_names`` are variables held by equal
+    bounds; :meth:`solve` reads their current bounds from the Pyomo model, so the NLP
+    stays valid across solves while only those bounds change.
+    """
+
+    def __init__(self, mdl: pyo.ConcreteModel) -> None:
+        from pyomo.contrib.pynumero.interfaces.pyomo_nlp import PyomoNLP
+
+        self.nlp = PyomoNLP(mdl, nl_file_options=NL_OPTIONS)
+        self.variables = self.nlp.get_pyomo_variables()
+        self.lb = self.nlp.primals_lb().copy()
+        self.ub = self.nlp.primals_ub().copy()
+        data = [v for name in getattr(mdl, "data_names", []) for v in getattr(mdl, name).values()]
+        self.data_vars = data
+        self.data_idx = np.asarray(self.nlp.get_primal_indices(data), dtype=int)
+
+    def solve(self, options: dict) -> SolveResult:
+        t0 = time.perf_counter()
+        if len(self.data_idx):
+            self.lb[self.data_idx] = [v.lb for v in self.data_vars]
+            self.ub[self.data_idx] = [v.ub for v in self.data_vars]
+        x0 = np.array([v.value if v.value is not None else 0.0 for v in self.variables])
+        problem = _Problem(self.nlp, self.lb, self.ub, x0)
+        for key, value in options.items():
+            problem.add_option(key, value)
+        problem.add_option("print_level", int(options.get("print_level", 0)))
+        problem.add_option("sb", str(options.get("sb", "yes")))  # no banner
+        t_solve = time.perf_counter()
+        x, info = problem.solve(x0)
+        wall_solve = time.perf_counter() - t_solve
+        status = _IPOPT_STATUS.get(int(info["status"]), f"ipopt-status-{info['status']}")
+        message = info["status_msg"]
+        if isinstance(message, bytes):
+            message = message.decode(errors="replace")
+        if status in USABLE:
+            for v, val in zip(self.variables, x, strict=True):
+                v.set_value(float(val), skip_validation=True)
+        return SolveResult(
+            status=status,
+            message=str(message),
+            iterations=problem.iterations,
+            wall_time_s=time.perf_counter() - t0,
+            ipopt_time_s=max(0.0, wall_solve - problem.callback_time_s),
+        )
+
+
+class _Problem(CyIpoptNLP):
+    """CyIpoptNLP with the bounds and initial point of this solve, timing its callbacks."""
+
+    def __init__(self, nlp, lb: np.ndarray, ub: np.ndarray, x0: np.ndarray) -> None:
+        self._lb, self._ub, self._x0 = lb, ub, x0
+        self.iterations = 0
+        self.callback_time_s = 0.0
+        super().__init__(nlp)
+
+    def x_lb(self):
+        return self._lb
+
+    def x_ub(self):
+        return self._ub
+
+    def x_init(self):
+        return self._x0
+
+    def intermediate(self, alg_mod, iter_count, *args):
+        self.iterations = int(iter_count)
+        return True
+
+    def _timed(self, method, *args):
+        t = time.perf_counter()
+        try:
+            return method(self, *args)
+        finally:
+            self.callback_time_s += time.perf_counter() - t
+
+    def objective(self, x):
+        return self._timed(CyIpoptNLP.objective, x)
+
+    def gradient(self, x):
+        return self._timed(CyIpoptNLP.gradient, x)
+
+    def constraints(self, x):
+        return self._timed(CyIpoptNLP.constraints, x)
+
+    def jacobian(self, x):
+        return self._timed(CyIpoptNLP.jacobian, x)
+
+    def hessian(self, x, y, obj_factor):
+        return self._timed(CyIpoptNLP.hessian, x, y, obj_factor)

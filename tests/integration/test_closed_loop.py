@@ -183,6 +183,7 @@ def test_resolved_scenario_reproduces_the_run(run, tmp_path):
     # same seed, same data: the closed loop is deterministic (timing columns aside)
     again = run_scenario(resolved, tmp_path / "again", plots=False)
     t2 = read_trace(again.out_dir / "trace.csv")
-    cols = [c for c in trace.columns if c not in ("solve_time_s", "solver_time_s")]
+    timing = ("solve_time_s", "solver_time_s", "ipopt_time_s")
+    cols = [c for c in trace.columns if c not in timing]
     pd.testing.assert_frame_equal(trace[cols], t2[cols], check_exact=True)
     assert yaml.safe_load((out / "scenario.resolved.yaml").read_text())["name"] == "smoke"

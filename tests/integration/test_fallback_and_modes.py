@@ -161,3 +161,16 @@ def test_csv_too_short_for_the_window_is_a_clear_error(scenarios_dir, tmp_path):
     assert r.exit_code == 2
     assert "weather.csv" in r.output and "needs" in r.output
     assert "Traceback" not in r.output
+
+
+def test_reused_nlp_and_rebuilt_nlp_give_the_same_run(scenarios_dir, tmp_path):
+    """The fast path (NLP built once, data updated in place) against the plain one."""
+    runs = []
+    for reuse in ("true", "false"):
+        sc = load_scenario(scenarios_dir / "smoke.yaml", [f"controller.solver.reuse_nlp={reuse}"])
+        res = run_scenario(sc, tmp_path / reuse, plots=False)
+        runs.append(read_trace(res.out_dir / "trace.csv"))
+    a, b = runs
+    for col in ("temp_room_c", "flow_room_kg_s", "battery_power_kw", "grid_power_kw", "cost"):
+        np.testing.assert_allclose(a[col], b[col], atol=1e-6, err_msg=col)
+    np.testing.assert_allclose(a.objective, b.objective, rtol=1e-7, atol=1e-9)
