@@ -47,6 +47,7 @@ def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dic
         "max_comfort_violation_k": float(np.max(viol[occ])) if occ.any() else 0.0,
         "solver_failures": int(status.str.startswith("fallback").sum()),
         "solver_acceptable": int((status == "acceptable").sum()),
+        "solver_cold_retries": int(trace["solver_retried_cold"].astype(bool).sum()),
         "solve_time_s": _stats(trace["solve_time_s"]),
         "ipopt_time_s": _stats(pd.to_numeric(trace["ipopt_time_s"], errors="coerce")),
         "iterations": {

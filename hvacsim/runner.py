@@ -56,6 +56,7 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
         solver_time_s=rec.decision.solver_time_s,
         ipopt_time_s=rec.decision.ipopt_time_s,
         solver_status=rec.decision.status,
+        solver_retried_cold=rec.decision.retried_cold,
         iterations=rec.decision.iterations,
     )
     return row

@@ -472,6 +472,12 @@ class SolverConfig(_Model):
         description="cyipopt only: build the solver's view of the model once per run and "
         "update its data in place each step (false: Pyomo writes the model out every solve)",
     )
+    warm_options: dict[str, float | int | str] | None = Field(
+        None,
+        description="cyipopt only: Ipopt options added to a solve that starts from the last "
+        "solution's multipliers shifted one step (controller.warm_start); null: hvacsim's "
+        "defaults (mu_init 1e-8, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
+    )
 
 
 class ControllerConfig(_Model):

@@ -21,7 +21,10 @@ def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Co
         cfg = scenario.controller.solver
         return NLEMPC(
             structure,
-            solver or IpoptSolver(cfg.name, cfg.options, reuse_nlp=cfg.reuse_nlp),
+            solver
+            or IpoptSolver(
+                cfg.name, cfg.options, reuse_nlp=cfg.reuse_nlp, warm_options=cfg.warm_options
+            ),
             warm_start=scenario.controller.warm_start,
         )
     raise ValueError(f"unknown controller kind {kind!r}")

@@ -19,6 +19,7 @@ class Decision:
     solve_time_s: float  # wall time of the whole controller step [s]
     solver_time_s: float  # wall time of the solver call alone [s]
     ipopt_time_s: float | None = None  # of which inside Ipopt, without model callbacks [s]
+    retried_cold: bool = False  # the warm-started solve failed and was solved again cold
 
     @property
     def failed(self) -> bool:

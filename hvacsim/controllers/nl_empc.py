@@ -73,6 +73,9 @@ class NLEMPC:
         guess = None
         if self.warm_start and self._previous is not None:
             guess = _fit(self._previous.shifted(1), data.horizon_steps)
+        # multipliers shift along with the primal point only while the window keeps its
+        # length (a shrinking horizon builds a new model, whose solver starts cold)
+        self.solver.warm_duals = guess is not None
         mpc_model.initialize(mdl, st, data, guess)
         result: SolveResult = self.solver.solve(mdl)
         if result.usable:
@@ -101,6 +104,7 @@ class NLEMPC:
             solve_time_s=time.perf_counter() - t0,
             solver_time_s=result.wall_time_s,
             ipopt_time_s=result.ipopt_time_s,
+            retried_cold=result.retried_cold,
         )
 
 

@@ -100,6 +100,7 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
         "solver_time_s",
         "ipopt_time_s",
         "solver_status",
+        "solver_retried_cold",
         "iterations",
     ]
 

@@ -167,6 +167,33 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
         return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
 
     mdl.objective = pyo.Objective(expr=mdl.energy_cost + mdl.comfort_cost, sense=pyo.minimize)
+    # components indexed by the time step first (for shifting a solution forward)
+    mdl.time_first_index = {
+        "x",
+        "u",
+        "s",
+        "pgrid",
+        "pcurt",
+        "soc",
+        "pb",
+        "pch",
+        "pdis",
+        "d",
+        "price",
+        "pload",
+        "pv",
+        "tmin",
+        "tmax",
+        "wmin",
+        "wmax",
+        "dynamics",
+        "hvac_limits",
+        "soc_dynamics",
+        "grid_balance",
+        "curtail_limit",
+        "comfort_low",
+        "comfort_high",
+    }
     return mdl
 
 

@@ -39,6 +39,12 @@ PYNUMERO_LIBRARY = "libpynumero_ASL.so"
 # Ipopt outcomes whose point can be used: optimal, or the acceptable-level stop.
 USABLE = {"optimal", "acceptable"}
 NL_OPTIONS = {"export_defined_variables": False}
+# A warm start from the last solution shifted by one step is close to optimal with
+# complementarity near the last solve's final barrier parameter, so the barrier starts
+# there and the point is barely pushed off its bounds. Measured on paper-occupancy-2
+# (12 h, W = 96): 40 -> 6 iterations per step (median), same optima (controls within
+# 1e-6 when both start from the same problem).
+WARM_OPTIONS = {"mu_init": 1e-8, "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9}
 
 # Ipopt's ApplicationReturnStatus codes, named as Pyomo's termination conditions
 _IPOPT_STATUS = {
@@ -100,6 +106,7 @@ class SolveResult:
     iterations: int | None
     wall_time_s: float
     ipopt_time_s: float | None = None
+    retried_cold: bool = False  # a warm-started solve failed and was solved again cold
 
     @property
     def usable(self) -> bool:
@@ -110,11 +117,18 @@ class IpoptSolver:
     """Ipopt in process ('cyipopt') or through an executable ('ipopt')."""
 
     def __init__(
-        self, name: str = "cyipopt", options: dict | None = None, reuse_nlp: bool = True
+        self,
+        name: str = "cyipopt",
+        options: dict | None = None,
+        reuse_nlp: bool = True,
+        warm_options: dict | None = None,
     ) -> None:
         self.name = name
         self.options = dict(options or {})
         self.reuse_nlp = reuse_nlp
+        # options added to a solve that starts from shifted multipliers (see warm_duals)
+        self.warm_options = dict(WARM_OPTIONS if warm_options is None else warm_options)
+        self.warm_duals = False  # set by a controller that shifts its last solution
         if name == "cyipopt":
             ensure_pynumero()
             import cyipopt  # noqa: F401  (fail here, not in the first solve)
@@ -132,9 +146,25 @@ class IpoptSolver:
         """Solve from the model's current values; load the solution if it is usable."""
         t0 = time.perf_counter()
         try:
-            if self.name == "cyipopt":
-                return self._session(mdl).solve(self.options)
-            return self._solve_executable(mdl)
+            if self.name != "cyipopt":
+                return self._solve_executable(mdl)
+            session = self._session(mdl)
+            if not (self.warm_duals and session.duals is not None):
+                return session.solve(self.options)
+            warm = session.solve({**self.options, **self.warm_options}, warm_duals=True)
+            if warm.usable:
+                return warm
+            # the warm start failed: solve again from the same primal point, cold
+            log.warning("warm-started solve ended %s; solving again cold", warm.status)
+            cold = session.solve(self.options)
+            return SolveResult(
+                status=cold.status,
+                message=f"{cold.message} (after a warm-started solve ended {warm.status})",
+                iterations=(cold.iterations or 0) + (warm.iterations or 0),
+                wall_time_s=cold.wall_time_s + warm.wall_time_s,
+                ipopt_time_s=(cold.ipopt_time_s or 0.0) + (warm.ipopt_time_s or 0.0),
+                retried_cold=True,
+            )
         except Exception as exc:  # a solver that raises must not end the run
             log.warning("solver raised %s: %s", type(exc).__name__, exc)
             return SolveResult(
@@ -188,8 +218,18 @@ class NlpSession:
         data = [v for name in getattr(mdl, "data_names", []) for v in getattr(mdl, name).values()]
         self.data_vars = data
         self.data_idx = np.asarray(self.nlp.get_primal_indices(data), dtype=int)
+        timed = getattr(mdl, "time_first_index", set())
+        self.var_shift = _shift_map(self.variables, timed)
+        self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
+        self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def solve(self, options: dict) -> SolveResult:
+    def solve(self, options: dict, warm_duals: bool = False) -> SolveResult:
+        """Solve from the Pyomo model's current values.
+
+        warm_duals: also start from the last usable solve's multipliers, shifted one
+        step forward in time (needs ``mdl.time_first_index``), with Ipopt's
+        warm_start_init_point.
+        """
         t0 = time.perf_counter()
         if len(self.data_idx):
             self.lb[self.data_idx] = [v.lb for v in self.data_vars]
@@ -200,8 +240,17 @@ class NlpSession:
             problem.add_option(key, value)
         problem.add_option("print_level", int(options.get("print_level", 0)))
         problem.add_option("sb", str(options.get("sb", "yes")))  # no banner
+        kwargs = {}
+        if warm_duals and self.duals is not None:
+            mult_g, z_l, z_u = self.duals
+            kwargs = {
+                "lagrange": mult_g[self.con_shift],
+                "zl": z_l[self.var_shift],
+                "zu": z_u[self.var_shift],
+            }
+            problem.add_option("warm_start_init_point", "yes")
         t_solve = time.perf_counter()
-        x, info = problem.solve(x0)
+        x, info = problem.solve(x0, **kwargs)
         wall_solve = time.perf_counter() - t_solve
         status = _IPOPT_STATUS.get(int(info["status"]), f"ipopt-status-{info['status']}")
         message = info["status_msg"]
@@ -210,6 +259,11 @@ class NlpSession:
         if status in USABLE:
             for v, val in zip(self.variables, x, strict=True):
                 v.set_value(float(val), skip_validation=True)
+            self.duals = (
+                np.asarray(info["mult_g"]).copy(),
+                np.asarray(info["mult_x_L"]).copy(),
+                np.asarray(info["mult_x_U"]).copy(),
+            )
         return SolveResult(
             status=status,
             message=str(message),
@@ -217,6 +271,29 @@ class NlpSession:
             wall_time_s=time.perf_counter() - t0,
             ipopt_time_s=max(0.0, wall_solve - problem.callback_time_s),
         )
+
+
+def _shift_map(components: list, timed: set[str]) -> np.ndarray:
+    """For each position, the position of the same component one time step later.
+
+    Components whose name is in ``timed`` have the time step as the first element of
+    their index; the last step (and everything else) maps to itself.
+    """
+    where: dict[tuple, int] = {}
+    keys = []
+    for p, c in enumerate(components):
+        name = c.parent_component().local_name
+        idx = c.index()
+        idx = idx if isinstance(idx, tuple) else (idx,)
+        key = (name, *idx) if name in timed else None
+        keys.append(key)
+        if key is not None:
+            where[key] = p
+    out = np.arange(len(components))
+    for p, key in enumerate(keys):
+        if key is not None:
+            out[p] = where.get((key[0], key[1] + 1, *key[2:]), p)
+    return out
 
 
 class _Problem(CyIpoptNLP):

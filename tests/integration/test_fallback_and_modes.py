@@ -163,14 +163,52 @@ def test_csv_too_short_for_the_window_is_a_clear_error(scenarios_dir, tmp_path):
     assert "Traceback" not in r.output
 
 
+def _smoke_trace(scenarios_dir, tmp_path, name, overrides):
+    sc = load_scenario(scenarios_dir / "smoke.yaml", overrides)
+    return read_trace(run_scenario(sc, tmp_path / name, plots=False).out_dir / "trace.csv")
+
+
 def test_reused_nlp_and_rebuilt_nlp_give_the_same_run(scenarios_dir, tmp_path):
-    """The fast path (NLP built once, data updated in place) against the plain one."""
-    runs = []
-    for reuse in ("true", "false"):
-        sc = load_scenario(scenarios_dir / "smoke.yaml", [f"controller.solver.reuse_nlp={reuse}"])
-        res = run_scenario(sc, tmp_path / reuse, plots=False)
-        runs.append(read_trace(res.out_dir / "trace.csv"))
-    a, b = runs
+    """The NLP built once with data updated in place against one built for every solve:
+    the same algorithm on the same problems, so the same floats up to round-off."""
+    a, b = (
+        _smoke_trace(
+            scenarios_dir,
+            tmp_path,
+            reuse,
+            [f"controller.solver.reuse_nlp={reuse}", "controller.warm_start=false"],
+        )
+        for reuse in ("true", "false")
+    )
     for col in ("temp_room_c", "flow_room_kg_s", "battery_power_kw", "grid_power_kw", "cost"):
-        np.testing.assert_allclose(a[col], b[col], atol=1e-6, err_msg=col)
-    np.testing.assert_allclose(a.objective, b.objective, rtol=1e-7, atol=1e-9)
+        np.testing.assert_allclose(a[col], b[col], atol=1e-9, err_msg=col)
+    np.testing.assert_allclose(a.objective, b.objective, rtol=1e-10, atol=1e-12)
+    assert (a.iterations == b.iterations).all()
+
+
+def test_warm_start_reaches_the_same_optima(scenarios_dir, tmp_path):
+    """Shifted primal-dual warm starts against cold starts: fewer iterations, and the
+    same closed loop within the accuracy of the solves (the optimal plans of this
+    economic problem are flat in some directions, so agreement is to about 1e-4)."""
+    warm = _smoke_trace(scenarios_dir, tmp_path, "warm", [])
+    cold = _smoke_trace(scenarios_dir, tmp_path, "cold", ["controller.warm_start=false"])
+    np.testing.assert_allclose(warm.temp_room_c, cold.temp_room_c, atol=1e-3)
+    np.testing.assert_allclose(warm.grid_power_kw, cold.grid_power_kw, atol=1e-3)
+    np.testing.assert_allclose(warm.objective, cold.objective, rtol=1e-4, atol=1e-4)  # $
+    assert warm.cost.sum() == pytest.approx(cold.cost.sum(), abs=1e-4)  # a hundredth of a cent
+    assert warm.iterations[1:].median() < 0.5 * cold.iterations[1:].median()
+    assert not warm.solver_retried_cold.any()
+
+
+def test_a_failed_warm_start_is_solved_again_cold(scenarios_dir, tmp_path):
+    trace = _smoke_trace(
+        scenarios_dir,
+        tmp_path,
+        "retry",
+        [*SHORT, "controller.solver.warm_options={max_iter: 1, mu_init: 1.0e-8}"],
+    )
+    assert not trace.solver_retried_cold[0]  # the first solve is cold anyway
+    assert trace.solver_retried_cold[1:].all()
+    assert (trace.solver_status == "optimal").all()
+    log = (tmp_path / "retry" / "run.log").read_text()
+    assert "solving again cold" in log
