@@ -101,6 +101,7 @@ def validate(
     set_: SetOpt = None,
 ) -> None:
     """Check a scenario file (and the data files it names) without running it."""
+    from hvacsim.checks import scenario_warnings
     from hvacsim.profiles import build_profiles
 
     try:
@@ -108,6 +109,8 @@ def validate(
         build_profiles(sc)
     except HvacsimError as exc:
         raise _fail(exc) from None
+    for warning in scenario_warnings(sc):
+        typer.echo(f"warning: {scenario}: {warning}", err=True)
     typer.echo(
         f"{scenario}: ok ({sc.time.n_steps} steps of {sc.time.step}, "
         f"window {sc.horizon_steps} steps, {len(sc.building.nodes)} nodes, "

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from hvacsim.checks import scenario_warnings
 from hvacsim.io import results
 from hvacsim.kpis import compute_kpis
 from hvacsim.scenario import Scenario, dump_scenario
@@ -95,6 +96,8 @@ def run_scenario(
     root.setLevel(min(old_level or logging.INFO, logging.INFO))
     try:
         results.write_atomic(out / results.RESOLVED, dump_scenario(scenario))
+        for warning in scenario_warnings(scenario):
+            log.warning("%s", warning)
         log.info(
             "scenario %s: %d steps of %s", scenario.name, scenario.time.n_steps, scenario.time.step
         )

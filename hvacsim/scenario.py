@@ -42,6 +42,15 @@ NonNegFloat = Annotated[float, Field(ge=0)]
 Fraction = Annotated[float, Field(ge=0, le=1)]
 
 
+class KeyedError(ValueError):
+    """A validation error of a model-level check that knows which key (relative to the
+    model being validated, dotted, list positions as numbers) is at fault."""
+
+    def __init__(self, key: str, message: str) -> None:
+        self.key = key
+        super().__init__(message)
+
+
 class YamlLoader(yaml.SafeLoader):
     """SafeLoader that also reads YAML 1.2 floats such as 5.0e6 or 1e-3 as numbers
     (YAML 1.1, and so PyYAML, would read them as strings)."""
@@ -152,17 +161,20 @@ class TimeConfig(_Model):
     def _consistent(self) -> TimeConfig:
         step, dur = parse_duration(self.step), parse_duration(self.duration)
         if dur % step != pd.Timedelta(0):
-            raise ValueError(f"duration {self.duration} is not a whole number of steps {self.step}")
+            raise KeyedError(
+                "duration", f"duration {self.duration} is not a whole number of steps {self.step}"
+            )
         if pd.Timedelta("1D") % step != pd.Timedelta(0):
-            raise ValueError(f"step {self.step} does not divide a day")
+            raise KeyedError("step", f"step {self.step} does not divide a day")
         try:
             pd.Timestamp(self.start).tz_localize(
                 self.timezone, ambiguous="raise", nonexistent="raise"
             )
         except Exception:  # pytz/zoneinfo raise different classes for DST gaps and folds
-            raise ValueError(
+            raise KeyedError(
+                "start",
                 f"start {self.start} is ambiguous or does not exist in {self.timezone} "
-                "(daylight-saving change); pick another start time"
+                "(daylight-saving change); pick another start time",
             ) from None
         return self
 
@@ -204,9 +216,10 @@ class ZoneConfig(_Model):
     @model_validator(mode="after")
     def _order(self) -> ZoneConfig:
         if self.flow_min_kg_s > self.flow_max_kg_s:
-            raise ValueError(
+            raise KeyedError(
+                "flow_min_kg_s",
                 f"flow_min_kg_s ({self.flow_min_kg_s}) must not exceed "
-                f"flow_max_kg_s ({self.flow_max_kg_s})"
+                f"flow_max_kg_s ({self.flow_max_kg_s})",
             )
         return self
 
@@ -262,17 +275,21 @@ class BuildingConfig(_Model):
         for i, (a, b, _) in enumerate(self.resistances_k_per_w):
             for end in (a, b):
                 if end != OUTDOOR and end not in names:
-                    raise ValueError(
+                    raise KeyedError(
+                        f"resistances_k_per_w.{i}",
                         f"resistances_k_per_w entry {i} names unknown node {end!r}; "
-                        f"known: {sorted(names)} or '{OUTDOOR}'"
+                        f"known: {sorted(names)} or '{OUTDOOR}'",
                     )
             pair = frozenset((a, b))
             if pair in seen:
-                raise ValueError(f"resistances_k_per_w entry {i} repeats the pair {a!r}–{b!r}")
+                raise KeyedError(
+                    f"resistances_k_per_w.{i}",
+                    f"resistances_k_per_w entry {i} repeats the pair {a!r}–{b!r}",
+                )
             seen.add(pair)
         for z in self.zones:
             if z not in names:
-                raise ValueError(f"zone {z!r} is not a node; nodes: {sorted(names)}")
+                raise KeyedError(f"zones.{z}", f"zone {z!r} is not a node; nodes: {sorted(names)}")
         # every node must reach the outdoor air, or its temperature has no reference
         adj: dict[str, set[str]] = {n: set() for n in [*names, OUTDOOR]}
         for a, b, _ in self.resistances_k_per_w:
@@ -285,8 +302,9 @@ class BuildingConfig(_Model):
                 todo.append(nb)
         cut = sorted(names - reached)
         if cut:
-            raise ValueError(
-                f"nodes {cut} are not connected to the outdoor air through any resistance"
+            raise KeyedError(
+                f"nodes.{cut[0]}",
+                f"nodes {cut} are not connected to the outdoor air through any resistance",
             )
         return self
 
@@ -443,15 +461,20 @@ class BatteryConfig(_Model):
     @model_validator(mode="after")
     def _check(self) -> BatteryConfig:
         if self.soc_min > self.soc_max:
-            raise ValueError(f"soc_min ({self.soc_min}) must not exceed soc_max ({self.soc_max})")
+            raise KeyedError(
+                "soc_min", f"soc_min ({self.soc_min}) must not exceed soc_max ({self.soc_max})"
+            )
         if not self.soc_min <= self.soc_initial <= self.soc_max:
-            raise ValueError(
+            raise KeyedError(
+                "soc_initial",
                 f"soc_initial ({self.soc_initial}) must lie in [soc_min, soc_max] = "
-                f"[{self.soc_min}, {self.soc_max}]"
+                f"[{self.soc_min}, {self.soc_max}]",
             )
         bad = _BATTERY_ONLY_FOR[self.model] & self.model_fields_set
         if bad:
-            raise ValueError(f"{sorted(bad)} do not apply to battery model '{self.model}'")
+            raise KeyedError(
+                sorted(bad)[0], f"{sorted(bad)} do not apply to battery model '{self.model}'"
+            )
         return self
 
 
@@ -527,13 +550,15 @@ class Scenario(_Model):
     def _horizon(self) -> Scenario:
         h, step = parse_duration(self.controller.horizon), self.time.step_td
         if h < step:
-            raise ValueError(
+            raise KeyedError(
+                "controller.horizon",
                 f"controller.horizon ({self.controller.horizon}) is shorter than one step "
-                f"({self.time.step})"
+                f"({self.time.step})",
             )
         if h % step != pd.Timedelta(0):
-            raise ValueError(
-                f"controller.horizon ({self.controller.horizon}) is not a whole number of steps"
+            raise KeyedError(
+                "controller.horizon",
+                f"controller.horizon ({self.controller.horizon}) is not a whole number of steps",
             )
         return self
 
@@ -543,9 +568,10 @@ class Scenario(_Model):
         for key in ("comfort_occupied_c", "comfort_unoccupied_c"):
             band = getattr(self.occupancy, key)
             if band is not None and band[1] - band[0] <= 2 * m:
-                raise ValueError(
+                raise KeyedError(
+                    "controller.comfort_margin_k",
                     f"controller.comfort_margin_k ({m}) leaves nothing of occupancy.{key} "
-                    f"{band}; it must be less than half the band's width"
+                    f"{band}; it must be less than half the band's width",
                 )
         return self
 
@@ -633,6 +659,9 @@ def _fields_at(loc: tuple) -> list[str]:
 
 def _format_error(err: dict, file: str | None, lines: dict[tuple, int]) -> ScenarioError:
     loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+    cause = (err.get("ctx") or {}).get("error")
+    if isinstance(cause, KeyedError):
+        loc += tuple(int(p) if p.isdigit() else p for p in cause.key.split("."))
     key = ".".join(str(p) for p in loc)
     line = None
     for n in range(len(loc), -1, -1):

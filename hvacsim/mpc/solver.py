@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 import pyomo.environ as pyo
+from pyomo.common.collections import ComponentSet
 from pyomo.contrib.pynumero.interfaces.cyipopt_interface import CyIpoptNLP
 from pyomo.opt import TerminationCondition
 
@@ -215,7 +216,15 @@ class NlpSession:
         self.variables = self.nlp.get_pyomo_variables()
         self.lb = self.nlp.primals_lb().copy()
         self.ub = self.nlp.primals_ub().copy()
-        data = [v for name in getattr(mdl, "data_names", []) for v in getattr(mdl, name).values()]
+        # data that no constraint uses (e.g. irradiance in a building without solar
+        # apertures) are not in the NLP at all
+        in_nlp = ComponentSet(self.variables)
+        data = [
+            v
+            for name in getattr(mdl, "data_names", [])
+            for v in getattr(mdl, name).values()
+            if v in in_nlp
+        ]
         self.data_vars = data
         self.data_idx = np.asarray(self.nlp.get_primal_indices(data), dtype=int)
         timed = getattr(mdl, "time_first_index", set())

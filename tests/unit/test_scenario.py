@@ -189,13 +189,14 @@ def test_negative_resistance(tmp_path):
 def test_resistance_with_unknown_node(tmp_path):
     text = replaced("- [floor, room, 0.01]", "- [flor, room, 0.01]")
     err = error_of(write(tmp_path, text))
-    check(err, "building", "unknown node 'flor'", line=line_of(text, r"^building:"))
+    line = line_of(text, r"- \[flor, room")
+    check(err, "building.resistances_k_per_w.9", "unknown node 'flor'", line=line)
 
 
 def test_repeated_resistance_pair(tmp_path):
     text = replaced("- [floor, room, 0.01]", "- [room, floor, 0.01]\n    - [floor, room, 0.01]")
     err = error_of(write(tmp_path, text))
-    check(err, "building", "repeats the pair")
+    check(err, "building.resistances_k_per_w.10", "repeats the pair")
 
 
 def test_disconnected_node(tmp_path):
@@ -204,10 +205,10 @@ def test_disconnected_node(tmp_path):
     err, text = dump_and_load_error(tmp_path, data)
     check(
         err,
-        "building",
+        "building.nodes.attic",
         "['attic']",
         "not connected to the outdoor air",
-        line=line_of(text, r"^building:"),
+        line=line_of(text, r"^    attic:"),
     )
 
 
@@ -217,33 +218,35 @@ def test_island_of_two_nodes_is_disconnected(tmp_path):
     data["building"]["nodes"]["loft"] = {"capacitance_j_per_k": 1.0e6}
     data["building"]["resistances_k_per_w"].append(["attic", "loft", 0.05])
     err, _ = dump_and_load_error(tmp_path, data)
-    check(err, "building", "['attic', 'loft']", "not connected")
+    check(err, "building.nodes.attic", "['attic', 'loft']", "not connected")
 
 
 def test_zone_that_is_not_a_node(tmp_path):
     text = replaced("    room: {supply_air_temp_c", "    lobby: {supply_air_temp_c")
     err = error_of(write(tmp_path, text))
-    check(err, "building", "zone 'lobby' is not a node", line=line_of(text, r"^building:"))
+    line = line_of(text, r"^    lobby:")
+    check(err, "building.zones.lobby", "zone 'lobby' is not a node", line=line)
 
 
 # ------------------------------------------------------------------ battery
 def test_soc_min_above_soc_max(tmp_path):
     text = replaced("soc_min: 0.25, soc_max: 0.95", "soc_min: 0.9, soc_max: 0.5")
     err = error_of(write(tmp_path, text))
-    check(err, "battery", "soc_min (0.9) must not exceed soc_max (0.5)")
-    check(err, "battery", line=line_of(text, r"^battery:"))
+    check(err, "battery.soc_min", "soc_min (0.9) must not exceed soc_max (0.5)")
+    check(err, "battery.soc_min", line=line_of(text, r"^battery:"))
 
 
 def test_soc_initial_outside_limits():
     err = error_of(PAPER, ["battery.soc_initial=0.1"])
-    check(err, "battery", "soc_initial (0.1)", "[0.25, 0.95]", line=line_of(TEXT, r"^battery:"))
+    line = line_of(TEXT, r"^battery:")
+    check(err, "battery.soc_initial", "soc_initial (0.1)", "[0.25, 0.95]", line=line)
     err = error_of(PAPER, ["battery.soc_initial=0.99"])
-    check(err, "battery", "soc_initial (0.99)")
+    check(err, "battery.soc_initial", "soc_initial (0.99)")
 
 
 def test_efficiency_of_the_other_model_is_refused():
     err = error_of(PAPER, ["battery.model=split"])
-    check(err, "battery", "'efficiency'", "do not apply")
+    check(err, "battery.efficiency", "'efficiency'", "do not apply")
 
 
 # ------------------------------------------------------------ occupancy, tariff
@@ -290,13 +293,13 @@ def test_unknown_time_zone(tmp_path):
 @pytest.mark.parametrize("start", ["2026-11-01 01:30", "2026-03-08 02:30"])
 def test_ambiguous_or_missing_dst_start(start):
     err = error_of(PAPER, [f"time.start={start}"])
-    check(err, "time", "ambiguous or does not exist", start, line=line_of(TEXT, "^time:"))
+    check(err, "time.start", "ambiguous or does not exist", start, line=line_of(TEXT, "^time:"))
 
 
 def test_horizon_shorter_than_one_step():
     err = error_of(PAPER, ["controller.horizon=10min"])
     # the message names the key path (the error is raised by a model-level check)
-    check(err, None, "controller.horizon", "shorter than one step")
+    check(err, "controller.horizon", "shorter than one step")
 
 
 def test_horizon_not_whole_steps():
@@ -304,7 +307,7 @@ def test_horizon_not_whole_steps():
 
 
 def test_duration_not_whole_steps():
-    check(error_of(PAPER, ["time.duration=20min"]), "time", "not a whole number of steps")
+    check(error_of(PAPER, ["time.duration=20min"]), "time.duration", "not a whole number of steps")
 
 
 def test_parse_duration():

@@ -1,0 +1,206 @@
+# The bad-input corpus: each file and the message fragment and key path its error must show.
+# tests/cli/test_bad_inputs.py runs `hvacsim validate` on every file.
+- file: yaml-syntax-unclosed.yaml
+  fragment: 'YAML syntax error'
+  key: null
+- file: yaml-tab-indent.yaml
+  fragment: 'YAML syntax error'
+  key: null
+- file: empty-file.yaml
+  fragment: 'the file is empty'
+  key: null
+- file: comments-only.yaml
+  fragment: 'the file is empty'
+  key: null
+- file: top-level-list.yaml
+  fragment: 'expected a mapping'
+  key: null
+- file: unknown-top-key.yaml
+  fragment: "unknown key — did you mean 'battery'"
+  key: 'batery'
+- file: misspelled-nested-key.yaml
+  fragment: "did you mean 'capacity_kwh'"
+  key: 'battery.capcity_kwh'
+- file: capacitance-wrong-type.yaml
+  fragment: 'valid number'
+  key: 'building.nodes.wall_n.capacitance_j_per_k'
+- file: capacitance-negative.yaml
+  fragment: 'greater than 0'
+  key: 'building.nodes.room.capacitance_j_per_k'
+- file: capacitance-zero.yaml
+  fragment: 'greater than 0'
+  key: 'building.nodes.floor.capacitance_j_per_k'
+- file: resistance-negative.yaml
+  fragment: 'resistance must be positive'
+  key: 'building.resistances_k_per_w'
+- file: resistance-zero.yaml
+  fragment: 'resistance must be positive'
+  key: 'building.resistances_k_per_w'
+- file: resistance-unknown-node.yaml
+  fragment: "unknown node 'flor'"
+  key: 'building.resistances_k_per_w.9'
+- file: resistance-self-loop.yaml
+  fragment: 'two different nodes'
+  key: 'building.resistances_k_per_w'
+- file: resistance-bad-shape.yaml
+  fragment: 'expected [node, node-or-outdoor, R]'
+  key: 'building.resistances_k_per_w'
+- file: resistance-duplicate-pair.yaml
+  fragment: 'repeats the pair'
+  key: 'building.resistances_k_per_w.10'
+- file: node-disconnected.yaml
+  fragment: 'not connected to the outdoor air'
+  key: 'building.nodes.attic'
+- file: zone-not-a-node.yaml
+  fragment: 'is not a node'
+  key: 'building.zones.lobby'
+- file: zone-no-supply-air.yaml
+  fragment: 'greater than 0'
+  key: 'building.zones.room.flow_max_kg_s'
+- file: zone-flow-min-above-max.yaml
+  fragment: 'must not exceed flow_max_kg_s'
+  key: 'building.zones.room.flow_min_kg_s'
+- file: zone-missing-key.yaml
+  fragment: 'required key is missing'
+  key: 'building.zones.room.fan_rated_power_w'
+- file: no-zones.yaml
+  fragment: 'at least one entry'
+  key: 'building.zones'
+- file: soc-min-above-max.yaml
+  fragment: 'must not exceed soc_max'
+  key: 'battery.soc_min'
+- file: soc-initial-outside.yaml
+  fragment: 'must lie in [soc_min, soc_max]'
+  key: 'battery.soc_initial'
+- file: soc-as-percent.yaml
+  fragment: 'less than or equal to 1'
+  key: 'battery.soc_max'
+- file: battery-unknown-model.yaml
+  fragment: "'paper' or 'split'"
+  key: 'battery.model'
+- file: battery-option-of-other-model.yaml
+  fragment: "do not apply to battery model 'paper'"
+  key: 'battery.charge_efficiency'
+- file: comfort-band-inverted.yaml
+  fragment: 'T_min < T_max'
+  key: 'occupancy.comfort_occupied_c'
+- file: comfort-band-three-values.yaml
+  fragment: 'T_min < T_max'
+  key: 'occupancy.comfort_occupied_c'
+- file: occupancy-end-before-start.yaml
+  fragment: 'must come before end'
+  key: 'occupancy.occupied'
+- file: occupancy-bad-clock.yaml
+  fragment: "time of day 'HH:MM'"
+  key: 'occupancy.occupied'
+- file: internal-gain-negative.yaml
+  fragment: 'greater than or equal to 0'
+  key: 'occupancy.internal_gain_w.occupied'
+- file: tariff-gap.yaml
+  fragment: 'gap from 07:00 to 08:00'
+  key: 'tariff.tou'
+- file: tariff-overlap.yaml
+  fragment: 'overlaps'
+  key: 'tariff.tou'
+- file: tariff-negative-price.yaml
+  fragment: 'must not be negative'
+  key: 'tariff.tou'
+- file: tariff-short-day.yaml
+  fragment: 'must cover the whole day'
+  key: 'tariff.tou'
+- file: tariff-hour-25.yaml
+  fragment: 'between 00:00 and 24:00'
+  key: 'tariff.tou'
+- file: time-with-offset.yaml
+  fragment: 'without offset'
+  key: 'time.start'
+- file: time-dst-ambiguous.yaml
+  fragment: 'ambiguous or does not exist'
+  key: 'time.start'
+- file: time-dst-nonexistent.yaml
+  fragment: 'ambiguous or does not exist'
+  key: 'time.start'
+- file: time-unparsable.yaml
+  fragment: 'expected a local time'
+  key: 'time.start'
+- file: time-unknown-zone.yaml
+  fragment: 'IANA time zone'
+  key: 'time.timezone'
+- file: step-not-dividing-duration.yaml
+  fragment: 'does not divide a day'
+  key: 'time.step'
+- file: duration-not-whole-steps.yaml
+  fragment: 'not a whole number of steps'
+  key: 'time.duration'
+- file: duration-without-unit.yaml
+  fragment: 'duration with a unit'
+  key: 'time.duration'
+- file: horizon-shorter-than-step.yaml
+  fragment: 'shorter than one step'
+  key: 'controller.horizon'
+- file: horizon-not-whole-steps.yaml
+  fragment: 'not a whole number of steps'
+  key: 'controller.horizon'
+- file: weather-two-sources.yaml
+  fragment: "exactly one of 'builtin' or 'csv'"
+  key: 'weather'
+- file: weather-unknown-builtin.yaml
+  fragment: 'paper-summer-day'
+  key: 'weather.builtin'
+- file: forecast-std-negative.yaml
+  fragment: 'greater than or equal to 0'
+  key: 'forecast_error.std.outdoor_temp_c'
+- file: forecast-std-unknown-quantity.yaml
+  fragment: 'outdoor_temp_c'
+  key: 'forecast_error.std.wind_m_s'
+- file: solver-unknown.yaml
+  fragment: "'cyipopt' or 'ipopt'"
+  key: 'controller.solver.name'
+- file: return-ratio-above-one.yaml
+  fragment: 'less than or equal to 1'
+  key: 'building.return_ratio'
+- file: cop-zero.yaml
+  fragment: 'greater than 0'
+  key: 'building.cop'
+- file: comfort-margin-too-wide.yaml
+  fragment: 'less than half the band'
+  key: 'controller.comfort_margin_k'
+- file: csv-missing-column.yaml
+  fragment: 'missing column'
+  key: 'weather.csv'
+- file: csv-nan.yaml
+  fragment: 'missing or non-numeric value'
+  key: 'weather.csv'
+- file: csv-duplicate-time.yaml
+  fragment: 'duplicate timestamp'
+  key: 'weather.csv'
+- file: csv-unsorted.yaml
+  fragment: 'not sorted'
+  key: 'weather.csv'
+- file: csv-gap.yaml
+  fragment: 'uneven spacing'
+  key: 'weather.csv'
+- file: csv-naive-times.yaml
+  fragment: 'has no UTC offset'
+  key: 'weather.csv'
+- file: csv-spacing-not-dividing-step.yaml
+  fragment: 'does not divide the step'
+  key: 'weather.csv'
+- file: csv-too-short.yaml
+  fragment: 'the run with its prediction window needs'
+  key: 'weather.csv'
+- file: csv-header-only.yaml
+  fragment: 'header but no rows'
+  key: 'weather.csv'
+- file: csv-missing-file.yaml
+  fragment: 'file not found'
+  key: 'weather.csv'
+- file: csv-empty-file.yaml
+  fragment: 'expected a CSV file'
+  key: 'weather.csv'
+- file: csv-binary-file.yaml
+  fragment: 'expected a CSV file'
+  key: 'weather.csv'
+- file: binary-file.yaml
+  fragment: 'binary data'
+  key: null

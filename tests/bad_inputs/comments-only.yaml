@@ -1,0 +1,2 @@
+# Bad input: comments only; expected error: 'the file is empty'
+# nothing here

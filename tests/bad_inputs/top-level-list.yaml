@@ -1,0 +1,3 @@
+# Bad input: top level list; expected error: 'expected a mapping'
+- a
+- b
