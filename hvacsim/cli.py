@@ -55,34 +55,49 @@ def _setup_logging(verbose: bool, quiet: bool) -> None:
 
 @app.command()
 def run(
-    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    scenario: Annotated[
+        Path | None, typer.Argument(help="scenario YAML file (not with --resume)")
+    ] = None,
     out: Annotated[Path | None, typer.Option("--out", "-o", help="output folder")] = None,
     force: Annotated[bool, typer.Option("--force", help="overwrite a previous run")] = False,
+    resume: Annotated[
+        Path | None,
+        typer.Option("--resume", help="continue the interrupted run in this folder"),
+    ] = None,
     set_: SetOpt = None,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="skip the figures")] = False,
     quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
     verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
 ) -> None:
     """Simulate a scenario in closed loop and write trace, plan, KPIs and figures."""
-    from hvacsim.runner import default_out_dir, run_scenario
+    from hvacsim.runner import default_out_dir, resume_run, run_scenario
 
     _setup_logging(verbose, quiet)
+    live = not quiet and sys.stderr.isatty()
+
+    def progress(row: dict) -> None:
+        if live:
+            typer.echo(
+                f"\rstep {row['step'] + 1}  {row['time'][:16]}  "
+                f"solve {row['solve_time_s']:.2f} s  {row['solver_status'][:24]:<24}",
+                nl=False,
+                err=True,
+            )
+
     try:
-        sc = _load(scenario, set_)
-        out_dir = out if out is not None else default_out_dir(sc)
-        n = sc.time.n_steps
-        live = not quiet and sys.stderr.isatty()
-
-        def progress(row: dict) -> None:
-            if live:
-                typer.echo(
-                    f"\rstep {row['step'] + 1}/{n}  {row['time'][:16]}  "
-                    f"solve {row['solve_time_s']:.2f} s  {row['solver_status'][:24]:<24}",
-                    nl=False,
-                    err=True,
+        if resume is not None:
+            if scenario is not None or set_ or out is not None or force:
+                raise HvacsimError(
+                    "--resume takes the run folder only: the scenario is its "
+                    "scenario.resolved.yaml (no SCENARIO, --set, --out or --force)"
                 )
-
-        result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=progress)
+            result = resume_run(resume, plots=not no_plots, on_step=progress)
+        else:
+            if scenario is None:
+                raise HvacsimError("give a SCENARIO file (or --resume DIR)")
+            sc = _load(scenario, set_)
+            out_dir = out if out is not None else default_out_dir(sc)
+            result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=progress)
     except HvacsimError as exc:
         raise _fail(exc) from None
     if live:

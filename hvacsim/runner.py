@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
 from hvacsim.checks import scenario_warnings
 from hvacsim.io import results
 from hvacsim.kpis import compute_kpis
@@ -69,8 +71,8 @@ class RunResult:
     kpis: dict[str, Any]
 
 
-def _file_logger(path: Path) -> logging.Handler:
-    handler = logging.FileHandler(path, mode="w", encoding="utf-8")
+def _file_logger(path: Path, append: bool = False) -> logging.Handler:
+    handler = logging.FileHandler(path, mode="a" if append else "w", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     handler.setLevel(logging.INFO)
     return handler
@@ -83,62 +85,71 @@ def run_scenario(
     force: bool = False,
     plots: bool = True,
     on_step=None,
+    resume: bool = False,
 ) -> RunResult:
     """Simulate ``scenario`` and write every output into ``out_dir``.
 
     on_step: optional callback receiving each trace row (a dict) as it is written.
+    resume: continue the interrupted run in ``out_dir`` from its checkpoint (written
+    after every step) instead of starting afresh; see :func:`resume_run`.
     """
-    out = results.prepare_out_dir(Path(out_dir), force)
-    handler = _file_logger(out / results.LOG)
+    out = Path(out_dir)
+    if resume:
+        saved, kept_rows = results.prepare_resume(out)
+    else:
+        out = results.prepare_out_dir(out, force)
+    handler = _file_logger(out / results.LOG, append=resume)
     root = logging.getLogger("hvacsim")
     root.addHandler(handler)
     old_level = root.level
     root.setLevel(min(old_level or logging.INFO, logging.INFO))
     try:
-        results.write_atomic(out / results.RESOLVED, dump_scenario(scenario))
+        if not resume:
+            results.write_atomic(out / results.RESOLVED, dump_scenario(scenario))
         for warning in scenario_warnings(scenario):
             log.warning("%s", warning)
-        log.info(
-            "scenario %s: %d steps of %s", scenario.name, scenario.time.n_steps, scenario.time.step
-        )
         loop = ClosedLoop(scenario)
         th = loop.structure.thermal
         nodes, zones = list(th.node_names), list(th.zone_names)
-        with results.TraceWriter(out / results.TRACE, results.trace_columns(nodes, zones)) as tw:
+        if resume:
+            loop.restore(saved)
+            if loop.k != kept_rows:
+                raise RuntimeError(f"checkpoint at step {loop.k} but trace holds {kept_rows} rows")
+            log.info("resuming %s at step %d of %d", scenario.name, loop.k, loop.n_steps)
+        else:
+            log.info(
+                "scenario %s: %d steps of %s",
+                scenario.name,
+                scenario.time.n_steps,
+                scenario.time.step,
+            )
+        columns = results.trace_columns(nodes, zones)
+        with results.TraceWriter(out / results.TRACE, columns, append=resume) as tw:
 
             def record(rec: StepRecord) -> None:
                 row = trace_row(rec, loop)
                 tw.append(row)
+                if rec.step == 0:
+                    _write_plan(out, loop, nodes, zones)
+                results.write_checkpoint(out, loop.checkpoint())
                 if rec.decision.failed:
                     log.warning("step %d: %s", rec.step, rec.decision.status)
                 if on_step is not None:
                     on_step(row)
 
             final = loop.run(record)
-        if loop.first_plan is not None:
-            plan = results.plan_frame(
-                loop.first_plan,
-                loop.first_data,
-                loop.profiles.index,
-                nodes,
-                zones,
-                loop.structure.dt_h,
-            )
-            results.write_atomic(out / results.PLAN, plan.to_csv(index=False))
-        else:
-            log.warning("the first solve failed: no plan.csv")
         trace = results.read_trace(out / results.TRACE)
         kpis = compute_kpis(trace, loop.structure.dt_h, zones)
         kpis["currency"] = scenario.tariff.currency
-        kpis["first_solve_objective"] = (
-            loop.first_plan.objective if loop.first_plan is not None else None
-        )
+        first = trace["objective"].iloc[0]
+        kpis["first_solve_objective"] = None if pd.isna(first) else float(first)
         kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
         kpis["final_state"] = {
             **{f"temp_{n}_c": float(final.temps_c[i]) for i, n in enumerate(nodes)},
             "soc": final.soc,
         }
         results.write_json(out / results.KPIS, kpis)
+        results.remove_checkpoint(out)
         log.info(
             "done: cost %.4f %s, discomfort %.4f K·h, %d solver failures",
             kpis["total_cost"],
@@ -155,6 +166,33 @@ def run_scenario(
         root.removeHandler(handler)
         root.setLevel(old_level)
         handler.close()
+
+
+def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:
+    """plan.csv as soon as the first solve is done (an interrupted run keeps it)."""
+    if loop.first_plan is None:
+        log.warning("the first solve failed: no plan.csv")
+        return
+    plan = results.plan_frame(
+        loop.first_plan, loop.first_data, loop.profiles.index, nodes, zones, loop.structure.dt_h
+    )
+    results.write_atomic(out / results.PLAN, plan.to_csv(index=False))
+
+
+def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
+    """Continue an interrupted run from its last complete step.
+
+    The scenario is the folder's scenario.resolved.yaml; the plant state and whatever
+    the controller carries between steps (its plan and multipliers for the warm start)
+    come from the checkpoint, so the finished trace is the one an uninterrupted run
+    would have written (timing columns aside).
+    """
+    from hvacsim.scenario import load_scenario
+
+    out = Path(out_dir)
+    results.check_resumable(out)
+    scenario = load_scenario(out / results.RESOLVED)
+    return run_scenario(scenario, out, plots=plots, on_step=on_step, resume=True)
 
 
 def default_out_dir(scenario: Scenario) -> Path:

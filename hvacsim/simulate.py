@@ -134,6 +134,8 @@ class ClosedLoop:
     def advance(self) -> StepRecord:
         """Solve, apply the first control to the plant with the true disturbance, record."""
         k, p = self.k, self.profiles
+        if k >= self.n_steps:
+            raise RuntimeError(f"the run has ended: all {self.n_steps} steps are done")
         data = self.forecast()
         decision = self.controller.step(self.state, data)
         if k == 0:
@@ -161,6 +163,32 @@ class ClosedLoop:
         self.state = nxt
         self.k += 1
         return rec
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """Everything the loop needs to continue from the current step, as arrays."""
+        out = {"k": np.asarray(self.k), "temps_c": self.state.temps_c.copy()}
+        if self.state.soc is not None:
+            out["soc"] = np.asarray(self.state.soc)
+        save = getattr(self.controller, "checkpoint", None)
+        if save is not None:
+            out.update({f"controller.{k}": v for k, v in save().items()})
+        return out
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` of a loop built from the same scenario."""
+        self.k = int(saved["k"])
+        soc = float(saved["soc"]) if "soc" in saved else None
+        self.state = PlantState(np.array(saved["temps_c"], dtype=float), soc)
+        ctl = {
+            k.removeprefix("controller."): v
+            for k, v in saved.items()
+            if k.startswith("controller.")
+        }
+        load = getattr(self.controller, "restore", None)
+        if load is not None:
+            load(ctl)
+        elif ctl:
+            raise ValueError("the checkpoint holds controller state this controller cannot load")
 
     def run(self, on_step: Callable[[StepRecord], None] | None = None) -> PlantState:
         """Run to the end; ``on_step`` receives every step's record as it happens."""

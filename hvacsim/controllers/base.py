@@ -27,6 +27,11 @@ class Decision:
 
 
 class Controller(Protocol):
-    """Maps the measured state and the forecast of the window to the step's control."""
+    """Maps the measured state and the forecast of the window to the step's control.
+
+    A controller that carries anything from one step to the next (a plan to warm-start
+    from, an integral term) also has ``checkpoint() -> dict[str, numpy.ndarray]`` and
+    ``restore(saved)``, so that a resumed run continues exactly where it stopped.
+    """
 
     def step(self, state: PlantState, data: StepData) -> Decision: ...

@@ -17,7 +17,7 @@ from scipy.optimize import brentq
 
 from hvacsim.controllers.base import Decision
 from hvacsim.mpc import model as mpc_model
-from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.mpc.problem import PLAN_FIELDS, Plan, StepData, Structure
 from hvacsim.mpc.solver import IpoptSolver, SolveResult
 from hvacsim.physics import hvac
 from hvacsim.plant import Control, PlantState
@@ -65,6 +65,35 @@ class NLEMPC:
             self._models.clear()  # shrinking horizons never come back to a length
             self._models[horizon] = (st, mpc_model.build_model(st))
         return self._models[horizon]
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """What the controller carries to the next step: the plan it follows and, for
+        the warm start, the last solve's multipliers (arrays; see :meth:`restore`)."""
+        out: dict[str, np.ndarray] = {}
+        if self._previous is not None:
+            for name in PLAN_FIELDS:
+                out[f"plan.{name}"] = np.asarray(getattr(self._previous, name))
+            out["plan.objective"] = np.asarray(self._previous.objective)
+        if self._models:
+            ((horizon, (_, mdl)),) = self._models.items()
+            out["horizon"] = np.asarray(horizon)
+            duals = self.solver.warm_state(mdl)
+            if duals is not None:
+                for i, d in enumerate(duals):
+                    out[f"duals.{i}"] = d
+        return out
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` (a resumed run)."""
+        if "plan.objective" in saved:
+            self._previous = Plan(
+                **{name: np.array(saved[f"plan.{name}"]) for name in PLAN_FIELDS},
+                objective=float(saved["plan.objective"]),
+            )
+        if "horizon" in saved:
+            _, mdl = self._model_for(int(saved["horizon"]))
+            if "duals.0" in saved:
+                self.solver.set_warm_state(mdl, tuple(saved[f"duals.{i}"] for i in range(3)))
 
     def step(self, state: PlantState, data: StepData) -> Decision:
         t0 = time.perf_counter()

@@ -25,8 +25,9 @@ PLAN = "plan.csv"
 KPIS = "kpis.json"
 RESOLVED = "scenario.resolved.yaml"
 LOG = "run.log"
+CHECKPOINT = "checkpoint.npz"
 FIGURES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
-OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, LOG, *FIGURES)
+OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, LOG, CHECKPOINT, *FIGURES)
 
 
 def prepare_out_dir(path: Path, force: bool) -> Path:
@@ -50,19 +51,79 @@ def prepare_out_dir(path: Path, force: bool) -> Path:
     return path
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write text to ``path`` through a temporary file in the same folder and a rename."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+def write_checkpoint(out: Path, arrays: dict[str, np.ndarray]) -> None:
+    """Save a closed loop's checkpoint atomically (exact floats: numpy's own format).
+
+    Written after every step, so it is not forced to disk (no fsync): a killed process
+    loses nothing, only a crash of the machine itself can lose the last steps.
+    """
+    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{CHECKPOINT}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="") as fh:
-            fh.write(text)
+        with os.fdopen(fd, "wb") as fh:
+            np.savez(fh, **arrays)
+        os.replace(tmp, out / CHECKPOINT)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def remove_checkpoint(out: Path) -> None:
+    (Path(out) / CHECKPOINT).unlink(missing_ok=True)
+
+
+def check_resumable(out: Path) -> None:
+    """Raise unless ``out`` holds an interrupted run that can be resumed."""
+    out = Path(out)
+    if (out / KPIS).exists():
+        raise OutputExistsError(f"{out} holds a finished run (kpis.json); nothing to resume")
+    missing = [f for f in (CHECKPOINT, TRACE, RESOLVED) if not (out / f).exists()]
+    if missing:
+        raise OutputExistsError(
+            f"{out} holds no interrupted run to resume (no {', '.join(missing)}); "
+            "start one with `hvacsim run SCENARIO --out DIR`"
+        )
+
+
+def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
+    """Check that ``out`` holds an interrupted run; load its checkpoint and cut the
+    trace back to the rows of complete steps (a partial last line, or a row written
+    after the last checkpoint, is dropped: that step runs again)."""
+    out = Path(out)
+    check_resumable(out)
+    with np.load(out / CHECKPOINT) as z:
+        saved = {k: z[k] for k in z.files}
+    steps = int(saved["k"])
+    raw = (out / TRACE).read_bytes()
+    lines = raw.split(b"\n")
+    complete = lines[:-1]  # the text after the last newline is a partial row (or empty)
+    header, rows = complete[0], complete[1:]
+    if len(rows) < steps:
+        raise OutputExistsError(
+            f"{out}: the checkpoint is at step {steps} but trace.csv has only {len(rows)} rows"
+        )
+    kept = b"\n".join([header, *rows[:steps]]) + b"\n"
+    if kept != raw:
+        write_atomic_bytes(out / TRACE, kept)
+    return saved, steps
+
+
+def write_atomic_bytes(path: Path, data: bytes) -> None:
+    """Write bytes to ``path`` through a temporary file in the same folder and a rename."""
+    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def write_atomic(path: Path, text: str) -> None:
+    """Write text to ``path`` through a temporary file in the same folder and a rename."""
+    write_atomic_bytes(path, text.encode("utf-8"))
 
 
 def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
@@ -116,19 +177,24 @@ def _fmt(v: Any) -> Any:
 
 
 class TraceWriter:
-    """Streams trace.csv one row per step, flushed so an interrupted run keeps its rows."""
+    """Streams trace.csv one row per step, flushed so an interrupted run keeps its rows.
 
-    def __init__(self, path: Path, columns: list[str]) -> None:
+    append: continue an existing file (a resumed run) instead of starting one.
+    """
+
+    def __init__(self, path: Path, columns: list[str], append: bool = False) -> None:
         self.columns = columns
-        self._fh = open(path, "w", encoding="utf-8", newline="")  # noqa: SIM115
+        self._fh = open(path, "a" if append else "w", encoding="utf-8", newline="")  # noqa: SIM115
         self._csv = csv.DictWriter(self._fh, fieldnames=columns)
-        self._csv.writeheader()
+        if not append:
+            self._csv.writeheader()
         self._fh.flush()
 
     def append(self, row: dict[str, Any]) -> None:
+        """Write one row and hand it to the operating system (flush, no fsync: see
+        :func:`write_checkpoint`)."""
         self._csv.writerow({k: _fmt(row[k]) for k in self.columns})
         self._fh.flush()
-        os.fsync(self._fh.fileno())
 
     def close(self) -> None:
         self._fh.close()

@@ -97,10 +97,10 @@ class Plan:
         def sh(a: np.ndarray) -> np.ndarray:
             return np.concatenate([a[by:], np.repeat(a[-1:], by, axis=0)], axis=0)
 
-        return Plan(*(sh(getattr(self, f)) for f in _ARRAY_FIELDS), objective=float("nan"))
+        return Plan(*(sh(getattr(self, f)) for f in PLAN_FIELDS), objective=float("nan"))
 
 
-_ARRAY_FIELDS = (
+PLAN_FIELDS = (
     "temps_c",
     "soc",
     "flow_kg_s",

@@ -172,6 +172,16 @@ class IpoptSolver:
                 "error", f"{type(exc).__name__}: {exc}", None, time.perf_counter() - t0
             )
 
+    def warm_state(self, mdl: pyo.ConcreteModel) -> tuple[np.ndarray, ...] | None:
+        """The multipliers that the next solve of ``mdl`` would warm-start from."""
+        session = getattr(mdl, "_hvacsim_nlp_session", None)
+        return None if session is None else session.duals
+
+    def set_warm_state(self, mdl: pyo.ConcreteModel, duals: tuple[np.ndarray, ...]) -> None:
+        """Restore multipliers saved by :meth:`warm_state` (a resumed run)."""
+        if self.name == "cyipopt" and self.reuse_nlp and hasattr(mdl, "data_names"):
+            self._session(mdl).duals = tuple(np.asarray(d, dtype=float) for d in duals)
+
     def _session(self, mdl: pyo.ConcreteModel) -> NlpSession:
         reusable = self.reuse_nlp and hasattr(mdl, "data_names")
         if not reusable:

@@ -1,0 +1,126 @@
+"""An interrupted run resumed with --resume ends with the trace of an uninterrupted one."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hvacsim.io import results
+from hvacsim.runner import resume_run, run_scenario
+from hvacsim.scenario import load_scenario
+
+OVERRIDES = ["time.duration=8h", "time.start=2026-07-15 04:00", "controller.horizon=6h"]
+TIMING = ["solve_time_s", "solver_time_s", "ipopt_time_s"]
+
+
+def _cli(*args):
+    return [sys.executable, "-c", "from hvacsim.cli import main; main()", *map(str, args)]
+
+
+def _same_trace(a, b):
+    cols = [c for c in a.columns if c not in TIMING]
+    pd.testing.assert_frame_equal(a[cols], b[cols], check_exact=True)
+
+
+@pytest.fixture(scope="module")
+def reference(scenarios_dir, tmp_path_factory):
+    sc = load_scenario(scenarios_dir / "paper-occupancy-2.yaml", OVERRIDES)
+    out = tmp_path_factory.mktemp("ref") / "run"
+    res = run_scenario(sc, out, plots=False)
+    return sc, pd.read_csv(out / "trace.csv"), res.kpis
+
+
+def test_sigkill_then_resume_gives_the_uninterrupted_trace(scenarios_dir, tmp_path, reference):
+    _, ref, ref_kpis = reference
+    out = tmp_path / "run"
+    sets = [a for o in OVERRIDES for a in ("--set", o)]
+    proc = subprocess.Popen(
+        _cli(
+            "run", scenarios_dir / "paper-occupancy-2.yaml", "--out", out, "-q", "--no-plots", *sets
+        ),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    trace = out / "trace.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline:
+        if trace.exists() and trace.read_bytes().count(b"\n") >= 8:
+            break
+        time.sleep(0.02)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    rows_at_kill = trace.read_bytes().count(b"\n") - 1
+    assert 0 < rows_at_kill < len(ref), "the run was not interrupted mid-way"
+    assert not (out / "kpis.json").exists()
+    done = subprocess.run(_cli("run", "--resume", out, "-q", "--no-plots"), capture_output=True)
+    assert done.returncode == 0, done.stderr.decode()
+    _same_trace(pd.read_csv(trace), ref)
+    import json
+
+    kpis = json.loads((out / "kpis.json").read_text())
+    assert kpis["total_cost"] == ref_kpis["total_cost"]
+    assert kpis["final_state"] == ref_kpis["final_state"]
+    assert not (out / results.CHECKPOINT).exists()
+    assert "resuming" in (out / "run.log").read_text()
+
+
+def test_partial_last_line_and_extra_row_are_dropped(scenarios_dir, tmp_path, reference):
+    sc, ref, _ = reference
+    out = tmp_path / "run"
+    # run 5 steps, keep their checkpoint, then fake a crash in the middle of writing
+    # step 6's row after step 5's row was written but before its checkpoint
+    short = load_scenario(scenarios_dir / "paper-occupancy-2.yaml", OVERRIDES)
+    from hvacsim.simulate import ClosedLoop
+
+    run_scenario(sc, out, plots=False)  # a full run gives the header and the rows
+    full = (out / "trace.csv").read_bytes()
+    loop = ClosedLoop(short)
+    for _ in range(5):
+        loop.advance()
+    results.write_checkpoint(out, loop.checkpoint())
+    lines = full.split(b"\n")
+    # header + 6 complete rows (one more than the checkpoint) + half of the next
+    (out / "trace.csv").write_bytes(b"\n".join(lines[:7]) + b"\n" + lines[7][:20])
+    (out / "kpis.json").unlink()
+    resume_run(out, plots=False)
+    _same_trace(pd.read_csv(out / "trace.csv"), ref)
+
+
+def test_resume_refuses_finished_and_missing_runs(tmp_path, reference):
+    from typer.testing import CliRunner
+
+    from hvacsim.cli import app
+
+    r = CliRunner().invoke(app, ["run", "--resume", str(tmp_path)])
+    assert r.exit_code == 2 and "no interrupted run" in r.output
+    sc, _, _ = reference
+    run_scenario(sc, tmp_path / "done", plots=False)
+    r = CliRunner().invoke(app, ["run", "--resume", str(tmp_path / "done")])
+    assert r.exit_code == 2 and "finished run" in r.output
+    r = CliRunner().invoke(app, ["run", "x.yaml", "--resume", str(tmp_path / "done")])
+    assert r.exit_code == 2 and "--resume takes the run folder only" in r.output
+
+
+def test_checkpoint_round_trips_exactly(scenarios_dir, tmp_path):
+    from hvacsim.simulate import ClosedLoop
+
+    sc = load_scenario(scenarios_dir / "smoke.yaml")
+    a = ClosedLoop(sc)
+    for _ in range(3):
+        a.advance()
+    results.write_checkpoint(tmp_path, a.checkpoint())
+    with np.load(tmp_path / results.CHECKPOINT) as z:
+        saved = {k: z[k] for k in z.files}
+    b = ClosedLoop(sc)
+    b.restore(saved)
+    ra, rb = a.advance(), b.advance()
+    assert ra.decision.iterations == rb.decision.iterations
+    np.testing.assert_array_equal(ra.decision.control.flow_kg_s, rb.decision.control.flow_kg_s)
+    assert ra.decision.objective == rb.decision.objective
