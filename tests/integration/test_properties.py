@@ -9,113 +9,26 @@ from hypothesis import strategies as st
 
 from hvacsim.physics import battery as battery_model
 from hvacsim.physics import hvac
+from hvacsim.random_scenarios import random_scenario_data
 from hvacsim.runner import trace_row
 from hvacsim.scenario import validate_data
 from hvacsim.simulate import ClosedLoop, thermal_model
 
-CLOCK = [f"{h:02d}:00" for h in range(25)]
 
+class HypothesisDraw:
+    """hvacsim.random_scenarios.Draw from hypothesis, so that failures shrink."""
 
-@st.composite
-def scenarios(draw):
-    n_zones = draw(st.integers(1, 5))
-    rooms = [f"room{i}" for i in range(n_zones)]
-    nodes, resistances, zones = {}, [], {}
-    pos = st.floats(0.005, 0.1)
-    for r in rooms:
-        wall = f"wall_{r}"
-        nodes[wall] = {
-            "capacitance_j_per_k": draw(st.floats(1e6, 2e7)),
-            "solar_aperture_m2": draw(st.floats(0, 2)),
-        }
-        nodes[r] = {
-            "capacitance_j_per_k": draw(st.floats(3e5, 5e6)),
-            "solar_aperture_m2": draw(st.floats(0, 4)),
-            "internal_gain_fraction": 1.0 / n_zones,
-        }
-        resistances += [[wall, "outdoor", draw(pos)], [wall, r, draw(pos)]]
-        if draw(st.booleans()):
-            resistances.append([r, "outdoor", draw(pos)])
-        flow_max = draw(st.floats(0.2, 1.5))
-        zones[r] = {
-            "supply_air_temp_c": draw(st.floats(10, 16)),
-            "flow_min_kg_s": 0.0,
-            "flow_max_kg_s": flow_max,
-            "fan_rated_power_w": draw(st.floats(50, 900)),
-            "fan_rated_flow_kg_s": flow_max,
-        }
-    for a, b in zip(rooms, rooms[1:], strict=False):  # shared walls
-        resistances.append([a, b, draw(pos)])
-    cuts = sorted(draw(st.sets(st.integers(1, 23), min_size=0, max_size=4)))
-    bounds = [0, *cuts, 24]
-    prices = [draw(st.floats(0.0, 0.5)) for _ in bounds[1:]]
-    spans = zip(bounds[:-1], bounds[1:], prices, strict=True)
-    tou = [[CLOCK[a], CLOCK[b], p] for a, b, p in spans]
-    start_h = draw(st.integers(0, 23))
-    occ_a = draw(st.integers(0, 22))
-    occ_b = draw(st.integers(occ_a + 1, 24))
-    data = {
-        "name": "random",
-        "time": {
-            "start": f"2026-07-15 {start_h:02d}:00",
-            "timezone": draw(st.sampled_from(["UTC", "Europe/Paris", "America/Los_Angeles"])),
-            "step": "15min",
-            "duration": draw(st.sampled_from(["30min", "45min"])),
-        },
-        "building": {
-            "cp_air_j_per_kg_k": 1005.0,
-            "cop": draw(st.floats(2.0, 6.0)),
-            "return_ratio": draw(st.floats(0.0, 0.8)),
-            "hvac_power_max_kw": draw(st.floats(2.0, 20.0)),
-            "initial_temp_c": draw(st.floats(20.0, 30.0)),
-            "nodes": nodes,
-            "resistances_k_per_w": resistances,
-            "zones": zones,
-        },
-        "occupancy": {
-            "occupied": [[CLOCK[occ_a], CLOCK[occ_b]]],
-            "comfort_occupied_c": [21.0, 25.0],
-            "comfort_unoccupied_c": draw(st.sampled_from([None, [16.0, 30.0]])),
-            "internal_gain_w": {
-                "occupied": draw(st.floats(0, 2000)),
-                "unoccupied": draw(st.floats(0, 500)),
-            },
-        },
-        "weather": {"builtin": "paper-summer-day"},
-        "tariff": {"currency": "USD", "tou": tou},
-        "loads": {
-            "inflexible_kw": {
-                "occupied": draw(st.floats(0, 3)),
-                "unoccupied": draw(st.floats(0, 1)),
-            }
-        },
-        "pv": {"rated_kw": draw(st.floats(0, 8))},
-        "forecast_error": {
-            "seed": draw(st.integers(0, 2**31)),
-            "std": {
-                "outdoor_temp_c": draw(st.floats(0, 3)),
-                "solar_w_m2": draw(st.floats(0, 50)),
-                "internal_gain_w": draw(st.floats(0, 50)),
-                "load_kw": draw(st.floats(0, 0.3)),
-            },
-        },
-        "controller": {"horizon": draw(st.sampled_from(["1h", "2h"]))},
-    }
-    if draw(st.booleans()):
-        lo = draw(st.floats(0.0, 0.4))
-        hi = draw(st.floats(0.6, 1.0))
-        model = draw(st.sampled_from(["paper", "split"]))
-        data["battery"] = {
-            "model": model,
-            "capacity_kwh": draw(st.floats(1, 20)),
-            "soc_initial": draw(st.floats(lo, hi)),
-            "soc_min": lo,
-            "soc_max": hi,
-            "charge_max_kw": draw(st.floats(0.5, 5)),
-            "discharge_max_kw": draw(st.floats(0.5, 5)),
-            "decay_per_step": draw(st.floats(0, 1e-3)),
-        }
-    return validate_data(data)
+    def __init__(self, data: st.DataObject) -> None:
+        self.data = data
+
+    def uniform(self, lo: float, hi: float) -> float:
+        return self.data.draw(st.floats(lo, hi))
+
+    def integer(self, lo: int, hi: int) -> int:
+        return self.data.draw(st.integers(lo, hi))
+
+    def choice(self, options):
+        return self.data.draw(st.sampled_from(list(options)))
 
 
 @settings(
@@ -124,8 +37,9 @@ def scenarios(draw):
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
 )
-@given(scenarios())
-def test_invariants_hold_on_random_scenarios(sc):
+@given(st.data())
+def test_invariants_hold_on_random_scenarios(data):
+    sc = validate_data(random_scenario_data(HypothesisDraw(data)))
     loop = ClosedLoop(sc)
     model = thermal_model(sc)
     zone_names = list(sc.building.zones)
