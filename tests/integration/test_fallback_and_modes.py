@@ -212,3 +212,21 @@ def test_a_failed_warm_start_is_solved_again_cold(scenarios_dir, tmp_path):
     assert (trace.solver_status == "optimal").all()
     log = (tmp_path / "retry" / "run.log").read_text()
     assert "solving again cold" in log
+
+
+def test_unreachable_band_completes_with_discomfort_and_no_failures(scenarios_dir, tmp_path):
+    """A heat wave for this plant: too little cooling power to reach the band. The soft
+    comfort constraint keeps every problem feasible; the discomfort is reported."""
+    sc = load_scenario(
+        scenarios_dir / "smoke.yaml",
+        ["building.initial_temp_c=31", "building.hvac_power_max_kw=0.4", "time.duration=1h"],
+    )
+    res = run_scenario(sc, tmp_path / "hot", plots=False)
+    t = read_trace(res.out_dir / "trace.csv")
+    assert (t.solver_status == "optimal").all()
+    assert res.kpis["solver_failures"] == 0
+    assert res.kpis["thermal_discomfort_kh"] > 1.0
+    # the discomfort KPI is the integral of the recorded violation over occupied time
+    viol = (t.temp_room_c - 25.0).clip(lower=0)
+    assert res.kpis["thermal_discomfort_kh"] == pytest.approx(viol.sum() * 0.25, rel=1e-12)
+    assert (t.hvac_power_kw <= 0.4 + 0.05).all()  # the limit holds (truth differs slightly)
