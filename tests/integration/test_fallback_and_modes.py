@@ -230,3 +230,28 @@ def test_unreachable_band_completes_with_discomfort_and_no_failures(scenarios_di
     viol = (t.temp_room_c - 25.0).clip(lower=0)
     assert res.kpis["thermal_discomfort_kh"] == pytest.approx(viol.sum() * 0.25, rel=1e-12)
     assert (t.hvac_power_kw <= 0.4 + 0.05).all()  # the limit holds (truth differs slightly)
+
+
+def test_a_poisoned_initial_point_falls_back(scenarios_dir, monkeypatch):
+    """NaN in the starting point of one solve: Ipopt cannot evaluate it, the cold retry
+    starts from the same point and fails too, and the step follows the shifted plan."""
+    from hvacsim.mpc import model as mpc_model
+
+    real = mpc_model.initialize
+    calls = {"n": 0}
+
+    def poisoned(mdl, st, data, guess):
+        real(mdl, st, data, guess)
+        calls["n"] += 1
+        if calls["n"] == 3:
+            for k in range(st.horizon_steps):
+                mdl.u[k, 0].set_value(float("nan"), skip_validation=True)
+
+    monkeypatch.setattr(mpc_model, "initialize", poisoned)
+    sc = load_scenario(scenarios_dir / "smoke.yaml", SHORT)
+    loop = ClosedLoop(sc)
+    recs = [loop.advance() for _ in range(sc.time.n_steps)]
+    assert recs[2].decision.status.startswith("fallback-shifted-plan")
+    assert recs[2].decision.retried_cold
+    assert [r.decision.status for r in recs].count("optimal") == sc.time.n_steps - 1
+    assert np.isfinite(recs[2].decision.control.flow_kg_s).all()
