@@ -94,7 +94,8 @@ def main() -> None:
         "",
         "## Faults covered by tests",
         "",
-        "- a solve that ends at the iteration limit, an Ipopt that raises, and tiny `max_iter`"
+        "- a solve that ends at the iteration limit, an Ipopt that raises, a NaN-poisoned"
+        " initial point, and tiny `max_iter`"
         " for a whole run: the step falls back to the shifted previous plan, else to the safe"
         " rule; solver_status and the `solver_failures` KPI say so, and the run finishes"
         " (tests/integration/test_fallback_and_modes.py);",
@@ -103,7 +104,9 @@ def main() -> None:
         " floats as an uninterrupted run; a partial last trace line and a row written after"
         " the last checkpoint are dropped (tests/integration/test_resume.py);",
         "- property tests on random scenarios check energy balance, cost identity, bounds and"
-        " plant consistency on every trace (tests/integration/test_properties.py).",
+        " plant consistency on every trace (tests/integration/test_properties.py);",
+        "- a comfort band the plant cannot reach (too little cooling power): every solve"
+        " optimal, the discomfort reported.",
         "",
     ]
     args.out.write_text("\n".join(lines))
