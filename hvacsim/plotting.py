@@ -242,3 +242,133 @@ def save_run_figures(run_dir: Path | str) -> list[Path]:
         fig.clear()  # not registered with pyplot, so this frees it
         paths.append(run_dir / name)
     return paths
+
+
+def comparison_figure(
+    traces: dict[str, pd.DataFrame], tz: str = "UTC", currency: str | None = None
+) -> Figure:
+    """Several runs of one scenario, one colour per run (the dict's keys, in order):
+    room temperature of each zone [°C] with the comfort band shaded (top), purchased grid
+    power [kW] as step plots of the values held over each step (middle), and the price
+    [currency/kWh] (bottom). Zones after the first are dashed, dotted, …"""
+    if not traces:
+        raise ValueError("no runs to compare")
+    fig, (ax_t, ax_p, ax_c) = _new_figure(3, gridspec_kw={"height_ratios": [3, 2, 1]})
+    fig.set_size_inches(10, 7.5)
+    first = next(iter(traces.values()))
+    t0 = _times(first, tz)
+    styles = ("-", "--", ":", "-.")
+    shown = []
+    for i, (name, tr) in enumerate(traces.items()):
+        t = _times(tr, tz)
+        for j, z in enumerate(zone_names(tr)):
+            label = name if j == 0 else f"{name} ({z})"
+            col = tr[f"temp_{z}_c"].astype(float)
+            ax_t.plot(t, col, color=f"C{i}", ls=styles[j % len(styles)], lw=1.5, label=label)
+            shown.append(col)
+        _steps(ax_p, t, tr["grid_power_kw"], color=f"C{i}", lw=1.3, label=name)
+    lo, hi = first["temp_min_c"].astype(float), first["temp_max_c"].astype(float)
+    values = pd.concat([*shown, lo, hi]).dropna()
+    ymin, ymax = (values.min(), values.max()) if len(values) else (15.0, 30.0)
+    pad = max(0.5, 0.05 * (ymax - ymin))
+    ymin, ymax = ymin - pad, ymax + pad
+    _step_fill(
+        ax_t,
+        t0,
+        lo.fillna(ymin - 1),
+        hi.fillna(ymax + 1),
+        lo.notna() | hi.notna(),
+        color="tab:blue",
+        alpha=0.12,
+        label="comfort band",
+    )
+    ax_t.set_ylim(ymin, ymax)
+    ax_t.set_ylabel("room temperature [°C]")
+    ax_t.legend(loc="best", fontsize="small", ncols=2)
+    ax_p.axhline(0, color="k", lw=0.5)
+    ax_p.set_ylabel("grid purchase [kW]")
+    ax_p.legend(loc="upper left", fontsize="small", ncols=2)
+    _steps(ax_c, t0, first["price_per_kwh"], color="tab:red", lw=1)
+    ax_c.set_ylabel(f"price\n[{currency or 'currency'}/kWh]")
+    for ax in (ax_t, ax_p, ax_c):
+        _format_time(ax, tz)
+    ax_t.set_xlabel("")
+    ax_p.set_xlabel("")
+    ax_t.set_title("Controllers compared on the same true disturbances")
+    return fig
+
+
+def save_comparison_figure(
+    path: Path | str,
+    traces: dict[str, pd.DataFrame],
+    tz: str = "UTC",
+    currency: str | None = None,
+) -> Path:
+    """Draw :func:`comparison_figure` and save it as a PNG file at ``path`` (atomically)."""
+    path = Path(path)
+    fig = comparison_figure(traces, tz, currency)
+    _save_png(fig, path)
+    fig.clear()
+    return path
+
+
+def sweep_figure(
+    table: pd.DataFrame,
+    x: str,
+    metric: str = "total_cost",
+    lines: str | None = None,
+    *,
+    title: str | None = None,
+    unit: str | None = None,
+) -> Figure:
+    """A metric of a parameter sweep against one parameter: ``table[metric]`` over
+    ``table[x]`` (both numeric), one line per value of ``table[lines]`` (e.g. daily cost
+    [currency] against battery capacity [kWh], one line per PV rating [kW]). Rows whose
+    metric is NaN (failed cases) are left out of their line; the axis labels are the
+    column names, which carry their units."""
+    if x not in table or metric not in table:
+        raise ValueError(f"the sweep table needs columns {x!r} and {metric!r}")
+    fig, (ax,) = _new_figure()
+    fig.set_size_inches(8, 5)
+    df = table.assign(
+        **{x: pd.to_numeric(table[x], errors="coerce"), metric: pd.to_numeric(table[metric])}
+    )
+    groups = [(None, df)] if lines is None else list(df.groupby(lines, sort=True, dropna=False))
+    n_failed = 0
+    for i, (value, g) in enumerate(groups):
+        g = g.sort_values(x)
+        n_failed += int(g[metric].isna().sum())
+        g = g[g[metric].notna()]
+        label = None
+        if lines is not None:
+            shown = f"{value:g}" if isinstance(value, int | float) else str(value)
+            label = f"{lines} = {shown}"
+        ax.plot(g[x], g[metric], "o-", color=f"C{i}", lw=1.5, ms=5, label=label)
+    ax.set_xlabel(x)
+    ax.set_ylabel(metric + (f" [{unit}]" if unit else ""))
+    ax.grid(True, alpha=0.3)
+    if lines is not None:
+        ax.legend(loc="best", fontsize="small")
+    heading = title or f"{metric} against {x}"
+    if n_failed:
+        heading += f" ({n_failed} failed case{'s' if n_failed > 1 else ''} not shown)"
+    ax.set_title(heading)
+    return fig
+
+
+def save_sweep_figure(
+    path: Path | str,
+    table: pd.DataFrame,
+    x: str,
+    metric: str = "total_cost",
+    lines: str | None = None,
+    *,
+    title: str | None = None,
+    unit: str | None = None,
+) -> Path:
+    """Draw :func:`sweep_figure` and save it as a PNG file at ``path`` (atomically)."""
+    path = Path(path)
+    fig = sweep_figure(table, x, metric, lines, title=title, unit=unit)
+    _save_png(fig, path)
+    fig.clear()
+    return path

@@ -503,8 +503,64 @@ class SolverConfig(_Model):
     )
 
 
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class ThermostatConfig(_Model):
+    """The rule-based baseline (``controller.kind: thermostat``; docs/controllers.md).
+
+    While occupied, a proportional-integral law on the room temperature sets the
+    supply-air flow, u = u_min + K_p (e + Σ e τ / T_i), e = y − set-point, clipped to
+    [u_min, u_max]; while unoccupied the HVAC is off (zero flow).
+    """
+
+    setpoint_c: FiniteFloat | None = Field(
+        None,
+        description="room set-point while occupied [°C]; null: three quarters of the way up "
+        "the occupied comfort band (24 °C for [21, 25]). Must lie inside that band",
+    )
+    proportional_gain_kg_s_per_k: PosFloat = Field(
+        0.2,
+        description="K_p: supply-air flow added per K of room temperature above the "
+        "set-point [kg/s per K]",
+    )
+    integral_time_s: PosFloat | None = Field(
+        3600.0,
+        description="T_i: integral time of the PI law [s]; null: proportional only "
+        "(the room then settles above the set-point by u/K_p)",
+    )
+
+
+class LinearisationConfig(_Model):
+    """Operating point of the Jacobian-linearised MPC (``controller.kind: linear-mpc``).
+
+    Every null is resolved when the controller is built (docs/controllers.md).
+    """
+
+    flow_kg_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] | None = Field(
+        None,
+        description="u0, supply-air flow of every zone [kg/s]; null: the middle of each "
+        "zone's [flow_min_kg_s, flow_max_kg_s]",
+    )
+    room_temp_c: FiniteFloat | None = Field(
+        None,
+        description="y0, room temperature of every zone [°C]; null: the centre of the "
+        "occupied comfort band (23 °C for [21, 25])",
+    )
+    outdoor_temp_c: FiniteFloat | None = Field(
+        None,
+        description="T_out0, outdoor temperature [°C]; null: the mean forecast outdoor "
+        "temperature over the first prediction window",
+    )
+
+
 class ControllerConfig(_Model):
-    kind: Literal["nl-empc"] = Field("nl-empc", description="controller")
+    kind: Literal["nl-empc", "thermostat", "linear-mpc"] = Field(
+        "nl-empc",
+        description="controller: nl-empc (nonlinear economic MPC), thermostat (rule-based "
+        "baseline, no optimisation) or linear-mpc (the economic MPC on the model "
+        "linearised around controller.linearisation)",
+    )
     forecast: Literal["noisy", "perfect"] = Field(
         "noisy",
         description="what the controller is told: the forecast (noisy) or the true "
@@ -522,6 +578,13 @@ class ControllerConfig(_Model):
     )
     warm_start: bool = Field(True, description="start each solve from the shifted last plan")
     solver: SolverConfig = Field(default_factory=SolverConfig)
+    thermostat: ThermostatConfig = Field(
+        default_factory=ThermostatConfig, description="parameters of kind thermostat"
+    )
+    linearisation: LinearisationConfig = Field(
+        default_factory=LinearisationConfig,
+        description="operating point of kind linear-mpc",
+    )
 
     @field_validator("horizon")
     @classmethod

@@ -27,6 +27,14 @@ def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Co
             ),
             warm_start=scenario.controller.warm_start,
         )
+    if kind == "thermostat":
+        from hvacsim.controllers.thermostat import make_thermostat
+
+        return make_thermostat(scenario, structure)
+    if kind == "linear-mpc":
+        from hvacsim.controllers.linear_mpc import make_linear_mpc
+
+        return make_linear_mpc(scenario, structure, solver)
     raise ValueError(f"unknown controller kind {kind!r}")
 
 

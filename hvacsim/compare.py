@@ -1,0 +1,251 @@
+"""Several controllers on one scenario, side by side: ``hvacsim compare``.
+
+Each controller runs the scenario with only ``controller.kind`` (and, for a
+``<kind>-perfect`` / ``<kind>-noisy`` name, ``controller.forecast``) changed. The true
+disturbances depend only on the scenario and ``forecast_error.seed``, never on the
+controller, so every run sees the same weather, gains and loads; this is checked on the
+traces afterwards. Outputs in the comparison folder DIR:
+
+- ``DIR/<name>/``: each run's usual files (trace.csv, kpis.json, …);
+- ``DIR/comparison.csv``: one row per controller: ``controller``, every kpis.json key
+  (nested ones flattened with dots, e.g. ``solve_time_s.median``), and the change against
+  the thermostat: ``cost_saving_vs_thermostat`` [currency] = cost(thermostat) − cost,
+  ``cost_saving_vs_thermostat_pct`` [%] = 100 × that / cost(thermostat), and
+  ``discomfort_vs_thermostat_kh`` [K·h] = discomfort − discomfort(thermostat). They are
+  empty when no thermostat is in the list;
+- ``DIR/fig_comparison.png``: room temperature and purchased power of every controller.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, get_args
+
+import numpy as np
+import pandas as pd
+
+from hvacsim.errors import HvacsimError, OutputExistsError, ScenarioError
+from hvacsim.io import results
+from hvacsim.runner import RunResult, run_scenario
+from hvacsim.scenario import ControllerConfig, Scenario, load_scenario
+
+log = logging.getLogger(__name__)
+
+COMPARISON_CSV = "comparison.csv"
+COMPARISON_FIGURE = "fig_comparison.png"
+REFERENCE = "thermostat"
+KINDS: tuple[str, ...] = get_args(ControllerConfig.model_fields["kind"].annotation)
+FORECASTS: tuple[str, ...] = get_args(ControllerConfig.model_fields["forecast"].annotation)
+# the columns compared with the reference, and the truth every run must share
+TRUTH_COLUMNS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "pv_kw")
+
+
+class ControllerListError(HvacsimError, ValueError):
+    """The --controllers list names an unknown controller or repeats one."""
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One entry of the list: a controller kind and, optionally, a forecast mode.
+
+    forecast None keeps the scenario's ``controller.forecast``.
+    """
+
+    name: str
+    kind: str
+    forecast: str | None
+
+    def overrides(self) -> list[str]:
+        """The ``--set`` assignments that turn the scenario into this variant."""
+        out = [f"controller.kind={self.kind}"]
+        if self.forecast is not None:
+            out.append(f"controller.forecast={self.forecast}")
+        return out
+
+
+def _known() -> dict[str, tuple[str, str | None]]:
+    """Every accepted name: the kinds, and each kind with a '-<forecast>' suffix."""
+    out: dict[str, tuple[str, str | None]] = {k: (k, None) for k in KINDS}
+    out.update({f"{k}-{f}": (k, f) for k in KINDS for f in FORECASTS})
+    return out
+
+
+def parse_controllers(text: str | Iterable[str]) -> list[Variant]:
+    """Parse 'nl-empc,linear-mpc,thermostat,nl-empc-perfect' into variants, in order."""
+    names = text.split(",") if isinstance(text, str) else list(text)
+    names = [n.strip() for n in names if n.strip()]
+    known = _known()
+    if not names:
+        raise ControllerListError(
+            f"--controllers: no controller given; expected a comma-separated list of "
+            f"{', '.join(known)}"
+        )
+    out: list[Variant] = []
+    for name in names:
+        if name not in known:
+            raise ControllerListError(
+                f"--controllers: unknown controller {name!r}; expected a comma-separated "
+                f"list of {', '.join(known)}"
+            )
+        if any(v.name == name for v in out):
+            raise ControllerListError(f"--controllers: {name!r} is listed twice")
+        out.append(Variant(name, *known[name]))
+    return out
+
+
+def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested dicts flattened to dotted keys: {'a': {'b': 1}} → {'a.b': 1}."""
+    out: dict[str, Any] = {}
+    for key, val in d.items():
+        name = f"{prefix}{key}"
+        if isinstance(val, dict):
+            out.update(flatten(val, f"{name}."))
+        else:
+            out[name] = val
+    return out
+
+
+def comparison_table(kpis: dict[str, dict[str, Any]], reference: str | None) -> pd.DataFrame:
+    """One row per controller (in the order given): flattened KPIs and the change
+    against ``reference`` (see the module docstring); NaN without a reference."""
+    rows = []
+    for name, k in kpis.items():
+        rows.append({"controller": name, **flatten(k)})
+    df = pd.DataFrame(rows)
+    cost, disc = df["total_cost"].astype(float), df["thermal_discomfort_kh"].astype(float)
+    if reference is not None:
+        ref = df.index[df["controller"] == reference][0]
+        c0, d0 = cost[ref], disc[ref]
+        df["cost_saving_vs_thermostat"] = c0 - cost
+        df["cost_saving_vs_thermostat_pct"] = 100.0 * (c0 - cost) / c0 if c0 != 0 else np.nan
+        df["discomfort_vs_thermostat_kh"] = disc - d0
+    else:
+        for col in (
+            "cost_saving_vs_thermostat",
+            "cost_saving_vs_thermostat_pct",
+            "discomfort_vs_thermostat_kh",
+        ):
+            df[col] = np.nan
+    return df
+
+
+def reference_of(variants: list[Variant]) -> str | None:
+    """The thermostat run the others are compared with: 'thermostat' if listed, else the
+    first thermostat variant, else None."""
+    names = [v.name for v in variants]
+    if REFERENCE in names:
+        return REFERENCE
+    return next((v.name for v in variants if v.kind == REFERENCE), None)
+
+
+def _existing_outputs(out_dir: Path, variants: list[Variant]) -> list[Path]:
+    found = [out_dir / f for f in (COMPARISON_CSV, COMPARISON_FIGURE) if (out_dir / f).exists()]
+    for v in variants:
+        found += [
+            out_dir / v.name / f for f in results.OUTPUT_FILES if (out_dir / v.name / f).exists()
+        ]
+    return found
+
+
+def check_same_truth(traces: dict[str, pd.DataFrame]) -> None:
+    """Raise if the runs did not see identical true disturbances (a bug if so)."""
+    names = list(traces)
+    first = traces[names[0]]
+    for name in names[1:]:
+        t = traces[name]
+        for col in TRUTH_COLUMNS:
+            if not np.array_equal(first[col].to_numpy(float), t[col].to_numpy(float)):
+                raise RuntimeError(
+                    f"runs {names[0]!r} and {name!r} saw different true {col}; "
+                    "the comparison would not be fair"
+                )
+
+
+@dataclass
+class ComparisonResult:
+    out_dir: Path
+    table: pd.DataFrame
+    runs: dict[str, RunResult]
+    figure: Path | None
+
+
+def default_out_dir(scenario: Scenario) -> Path:
+    return Path("results") / f"{scenario.name}-comparison"
+
+
+def load_variants(
+    path: Path | str, variants: list[Variant], overrides: Iterable[str] = ()
+) -> dict[str, Scenario]:
+    """Each variant's scenario, validated, and its controller built once as a check of the
+    settings that only a controller checks (set-point, operating point) before anything
+    runs."""
+    from hvacsim.controllers import make_controller
+    from hvacsim.simulate import structure_of
+
+    out = {}
+    for v in variants:
+        sc = load_scenario(path, [*overrides, *v.overrides()])
+        try:
+            make_controller(sc, structure_of(sc))
+        except ScenarioError as exc:
+            raise ScenarioError(exc.message, file=str(path), key=exc.key) from None
+        out[v.name] = sc
+    return out
+
+
+def run_comparison(
+    path: Path | str,
+    variants: list[Variant],
+    out_dir: Path | None = None,
+    *,
+    overrides: Iterable[str] = (),
+    force: bool = False,
+    plots: bool = True,
+    on_run: Callable[[str, int, int], None] | None = None,
+    on_done: Callable[[str, RunResult], None] | None = None,
+) -> ComparisonResult:
+    """Run ``variants`` on the scenario file ``path`` and write the comparison.
+
+    overrides: ``--set`` assignments applied to every variant (before its own);
+    plots: draw each run's figures too (the comparison figure is always drawn);
+    on_run(name, i, n) is called before run i of n, on_done(name, result) after it.
+    """
+    scenarios = load_variants(path, variants, list(overrides))
+    first = scenarios[variants[0].name]
+    out = Path(out_dir) if out_dir is not None else default_out_dir(first)
+    existing = _existing_outputs(out, variants)
+    if existing and not force:
+        shown = ", ".join(str(p) for p in existing[:4]) + (" …" if len(existing) > 4 else "")
+        raise OutputExistsError(
+            f"{out} already holds a comparison ({shown}); use --force to overwrite it or "
+            "--out to pick another folder"
+        )
+    if out.exists() and not out.is_dir():
+        raise OutputExistsError(f"{out} exists and is not a folder")
+    out.mkdir(parents=True, exist_ok=True)
+    for p in (out / COMPARISON_CSV, out / COMPARISON_FIGURE):
+        p.unlink(missing_ok=True)
+    runs: dict[str, RunResult] = {}
+    for i, v in enumerate(variants):
+        if on_run is not None:
+            on_run(v.name, i, len(variants))
+        log.info("comparison: running %s (%d of %d)", v.name, i + 1, len(variants))
+        runs[v.name] = run_scenario(scenarios[v.name], out / v.name, force=force, plots=plots)
+        if on_done is not None:
+            on_done(v.name, runs[v.name])
+    traces = {name: results.read_trace(r.out_dir / results.TRACE) for name, r in runs.items()}
+    check_same_truth(traces)
+    table = comparison_table({n: r.kpis for n, r in runs.items()}, reference_of(variants))
+    results.write_atomic(out / COMPARISON_CSV, table.to_csv(index=False))
+    from hvacsim import plotting
+
+    figure = plotting.save_comparison_figure(
+        out / COMPARISON_FIGURE,
+        traces,
+        tz=first.time.timezone,
+        currency=first.tariff.currency,
+    )
+    return ComparisonResult(out, table, runs, figure)

@@ -1,0 +1,196 @@
+"""Economic MPC on the Jacobian-linearised model (:mod:`hvacsim.mpc.linear_model`).
+
+The same receding-horizon loop as :class:`~hvacsim.controllers.nl_empc.NLEMPC`: load the
+measured state and forecast, warm start from the previous plan shifted by one step, solve
+(a linear program, by Ipopt through Pyomo like the NL-EMPC), apply the first control to the
+nonlinear plant. A solve that does not end optimal (or at Ipopt's acceptable level) is
+never used: the step falls back to the previous plan shifted by one step or, without one,
+to :func:`~hvacsim.controllers.nl_empc.safe_rule`, with the same status strings.
+
+The operating point is fixed for the run. Its outdoor temperature, unless configured, is
+the mean forecast outdoor temperature of the first step's prediction window, so it is
+resolved (and logged) at the first step.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+
+from hvacsim.controllers.base import Decision
+from hvacsim.controllers.nl_empc import _fit, safe_rule
+from hvacsim.errors import ScenarioError
+from hvacsim.mpc import linear_model as lin
+from hvacsim.mpc.problem import PLAN_FIELDS, Plan, StepData, Structure
+from hvacsim.mpc.solver import IpoptSolver, SolveResult
+from hvacsim.plant import Control, PlantState
+from hvacsim.scenario import Scenario
+
+log = logging.getLogger(__name__)
+
+# Ipopt options that tell it the derivatives of a linear program are constant; options
+# configured in controller.solver.options take precedence.
+LP_OPTIONS: dict[str, str] = {
+    "jac_c_constant": "yes",
+    "jac_d_constant": "yes",
+    "hessian_constant": "yes",
+}
+
+
+class LinearMPC:
+    """The economic MPC with the model linearised around a fixed operating point.
+
+    flow_kg_s, room_temp_c: u0 and y0 of each zone [kg/s, °C]; outdoor_temp_c: T_out0
+    [°C], or None for the mean forecast outdoor temperature of the first window.
+    """
+
+    def __init__(
+        self,
+        structure: Structure,
+        solver: IpoptSolver,
+        flow_kg_s: np.ndarray,
+        room_temp_c: np.ndarray,
+        outdoor_temp_c: float | None,
+        warm_start: bool = True,
+    ) -> None:
+        self.base = structure
+        self.solver = solver
+        self.warm_start = warm_start
+        self._flow_kg_s = np.asarray(flow_kg_s, dtype=float)
+        self._room_temp_c = np.asarray(room_temp_c, dtype=float)
+        self._outdoor_temp_c = outdoor_temp_c
+        self.linearised: lin.LinearisedModel | None = None
+        self._models: dict[int, tuple[Structure, object]] = {}
+        self._previous: Plan | None = None  # last plan actually followed
+
+    def _linearised_for(self, data: StepData) -> lin.LinearisedModel:
+        if self.linearised is None:
+            t_out0 = self._outdoor_temp_c
+            if t_out0 is None:
+                t_out0 = float(np.mean(data.disturbances[:, lin.T_OUT]))
+            point = lin.OperatingPoint(self._flow_kg_s, self._room_temp_c, t_out0)
+            self.linearised = lin.linearise(self.base, point)
+            log.info(
+                "linear MPC: linearised around flow %s kg/s, room %s °C, outdoor %.2f °C",
+                np.round(point.flow_kg_s, 4).tolist(),
+                np.round(point.room_temp_c, 3).tolist(),
+                t_out0,
+            )
+        return self.linearised
+
+    def _model_for(self, horizon: int, lm: lin.LinearisedModel):
+        if horizon not in self._models:
+            st = self.base.with_horizon(horizon)
+            self._models.clear()  # shrinking horizons never come back to a length
+            self._models[horizon] = (st, lin.build_model(st, lm))
+        return self._models[horizon]
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """What the controller carries to the next step: the plan it follows and the
+        operating point's outdoor temperature, once resolved (see :meth:`restore`)."""
+        out: dict[str, np.ndarray] = {}
+        if self._previous is not None:
+            for name in PLAN_FIELDS:
+                out[f"plan.{name}"] = np.asarray(getattr(self._previous, name))
+            out["plan.objective"] = np.asarray(self._previous.objective)
+        if self.linearised is not None:
+            out["outdoor_temp_c"] = np.asarray(self.linearised.point.outdoor_temp_c)
+        return out
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` (a resumed run): the same plan to warm-start
+        from and the same operating point as the interrupted run."""
+        if "plan.objective" in saved:
+            self._previous = Plan(
+                **{name: np.array(saved[f"plan.{name}"]) for name in PLAN_FIELDS},
+                objective=float(saved["plan.objective"]),
+            )
+        if "outdoor_temp_c" in saved:
+            self._outdoor_temp_c = float(saved["outdoor_temp_c"])
+            self.linearised = None
+            self._models.clear()
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        lm = self._linearised_for(data)
+        st, mdl = self._model_for(data.horizon_steps, lm)
+        lin.load_data(mdl, st, data)
+        guess = None
+        if self.warm_start and self._previous is not None:
+            guess = _fit(self._previous.shifted(1), data.horizon_steps)
+        lin.initialize(mdl, st, lm, data, guess)
+        result: SolveResult = self.solver.solve(mdl)
+        if result.usable:
+            plan = lin.extract_plan(mdl, st)
+            self._previous = plan
+            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            status, objective = result.status, plan.objective
+        else:
+            plan, objective = None, float("nan")
+            if self._previous is not None and len(self._previous.battery_power_kw) > 1:
+                self._previous = self._previous.shifted(1)
+                p = self._previous
+                control = Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
+                status = f"fallback-shifted-plan: {result.status}"
+            else:
+                self._previous = None
+                control = safe_rule(st, state, data)
+                status = f"fallback-safe-rule: {result.status}"
+            log.warning("solve ended %s (%s); %s", result.status, result.message, status)
+        return Decision(
+            control=control,
+            plan=plan,
+            status=status,
+            iterations=result.iterations,
+            objective=objective,
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=result.wall_time_s,
+            ipopt_time_s=result.ipopt_time_s,
+            retried_cold=result.retried_cold,
+        )
+
+
+def operating_flow_kg_s(scenario: Scenario, structure: Structure) -> np.ndarray:
+    """u0 of each zone [kg/s]: the configured flow, or the middle of the zone's range; a
+    :class:`~hvacsim.errors.ScenarioError` if a configured flow is outside a zone's range."""
+    u0 = scenario.controller.linearisation.flow_kg_s
+    lo, hi = structure.flow_min_kg_s, structure.flow_max_kg_s
+    if u0 is None:
+        return 0.5 * (lo + hi)
+    names = structure.thermal.zone_names
+    bad = [names[z] for z in range(len(lo)) if not lo[z] <= u0 <= hi[z]]
+    if bad:
+        raise ScenarioError(
+            f"the linearisation flow {u0} kg/s lies outside the flow range of zone(s) "
+            f"{', '.join(bad)} (building.zones.<zone>.flow_min_kg_s … flow_max_kg_s)",
+            key="controller.linearisation.flow_kg_s",
+        )
+    return np.full(len(lo), float(u0))
+
+
+def operating_room_temp_c(scenario: Scenario, structure: Structure) -> np.ndarray:
+    """y0 of each zone [°C]: the configured temperature or the occupied band's centre."""
+    y0 = scenario.controller.linearisation.room_temp_c
+    if y0 is None:
+        lo, hi = scenario.occupancy.comfort_occupied_c
+        y0 = 0.5 * (lo + hi)
+    return np.full(len(structure.supply_air_temp_c), float(y0))
+
+
+def make_linear_mpc(
+    scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
+) -> LinearMPC:
+    """The linear MPC of a scenario. ``solver`` replaces the configured one (tests)."""
+    cfg = scenario.controller
+    if solver is None:
+        solver = IpoptSolver(cfg.solver.name, {**LP_OPTIONS, **cfg.solver.options})
+    return LinearMPC(
+        structure,
+        solver,
+        flow_kg_s=operating_flow_kg_s(scenario, structure),
+        room_temp_c=operating_room_temp_c(scenario, structure),
+        outdoor_temp_c=cfg.linearisation.outdoor_temp_c,
+        warm_start=cfg.warm_start,
+    )

@@ -1,0 +1,271 @@
+"""The conventional baseline: a room thermostat and a time-of-use battery rule.
+
+No optimisation and no prediction. Each step:
+
+- **HVAC**: while the step is occupied, a proportional-integral (PI) law on the measured
+  room temperature y of each zone sets its supply-air flow,
+  ``u = clip(u_min + K_p (e + I / T_i), u_min, u_max)`` with ``e = y − T_set`` [K] and
+  ``I = Σ e τ`` [K·s] the error integrated over the occupied steps so far (not integrated
+  while the flow is held at a limit in the direction of the error: anti-windup). Without
+  ``T_i`` the law is proportional only. The flows are scaled down together if the HVAC
+  power, at the step's forecast outdoor temperature, would exceed P_H,max. While unoccupied
+  the HVAC is off: zero flow (even if u_min > 0) and the integral reset.
+- **Battery**: charge at full rate in the steps at the tariff's cheapest price, discharge
+  at full rate in the steps at its most expensive price, idle otherwise. The rate is cut so
+  that the SOC stays in [E⁻, E⁺] after the step, and a discharge is cut to the step's
+  forecast demand (HVAC + load − PV), since the surplus could not be exported. With a flat
+  tariff the battery stays idle.
+- **PV** is used as it comes (surplus is curtailed by the plant).
+
+See docs/controllers.md for why these choices.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from hvacsim.controllers.base import Decision
+from hvacsim.errors import ScenarioError
+from hvacsim.mpc.problem import BatteryParams, StepData, Structure
+from hvacsim.physics import hvac, schedule
+from hvacsim.plant import Control, PlantState
+from hvacsim.scenario import Scenario, parse_clock
+
+log = logging.getLogger(__name__)
+
+STATUS = "rule"
+
+
+@dataclass(frozen=True)
+class ThermostatLaw:
+    """The PI law's parameters.
+
+    setpoint_c: T_set [°C]; proportional_gain_kg_s_per_k: K_p [kg/s per K];
+    integral_time_s: T_i [s], None for a proportional law.
+    """
+
+    setpoint_c: float
+    proportional_gain_kg_s_per_k: float
+    integral_time_s: float | None
+
+
+def hvac_power_kw(
+    st: Structure, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
+) -> float:
+    """P_H = fan + chiller power of the flows [kW] at room temperatures ``rooms_c`` [°C] and
+    outdoor temperature ``t_out_c`` [°C]."""
+    fan = float(np.sum(hvac.fan_power_kw(flow_kg_s, st.fan_rated_power_w, st.fan_rated_flow_kg_s)))
+    chiller = hvac.chiller_power_kw(
+        flow_kg_s,
+        rooms_c,
+        t_out_c,
+        st.supply_air_temp_c,
+        st.cp_air_j_per_kg_k,
+        st.cop,
+        st.return_ratio,
+    )
+    return fan + chiller
+
+
+def limit_hvac_power(
+    st: Structure, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
+) -> np.ndarray:
+    """The flows [kg/s] scaled down together towards u_min until P_H ≤ P_H,max (at the
+    given room and outdoor temperatures [°C]); unchanged if they already respect it."""
+    umin = st.flow_min_kg_s
+
+    def excess(scale: float) -> float:
+        return hvac_power_kw(st, umin + scale * (flow_kg_s - umin), rooms_c, t_out_c) - (
+            st.hvac_power_max_kw
+        )
+
+    if excess(1.0) <= 0.0:
+        return flow_kg_s
+    if excess(0.0) >= 0.0:  # even the minimum flow is too much: run at the minimum
+        return umin.copy()
+    s = brentq(excess, 0.0, 1.0, xtol=1e-12)
+    return umin + s * (flow_kg_s - umin)
+
+
+def pi_flow(
+    law: ThermostatLaw,
+    st: Structure,
+    rooms_c: np.ndarray,
+    integral_k_s: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The PI law of one occupied step, before the power limit.
+
+    rooms_c: measured room temperature of each zone [°C]; integral_k_s: the error
+    integrated so far [K·s]. Returns the unclipped flow [kg/s], the clipped flow [kg/s]
+    and the error e = y − T_set [K].
+    """
+    e = rooms_c - law.setpoint_c
+    i_term = 0.0 if law.integral_time_s is None else integral_k_s / law.integral_time_s
+    raw = st.flow_min_kg_s + law.proportional_gain_kg_s_per_k * (e + i_term)
+    return raw, np.clip(raw, st.flow_min_kg_s, st.flow_max_kg_s), e
+
+
+def battery_rule_kw(
+    bat: BatteryParams,
+    soc: float,
+    price_per_kwh: float,
+    cheapest_per_kwh: float,
+    dearest_per_kwh: float,
+    dt_h: float,
+    demand_kw: float,
+) -> float:
+    """Net battery power of the step [kW], > 0 charging.
+
+    Full charge rate at the cheapest price, full discharge rate at the most expensive
+    one, cut so that the SOC after the step stays in [E⁻, E⁺] and a discharge does
+    not exceed ``demand_kw`` (the rest would be wasted: no export); 0 otherwise.
+    soc [-]; prices [currency/kWh]; dt_h: step [h]; demand_kw: forecast HVAC + load − PV.
+    """
+    if dearest_per_kwh <= cheapest_per_kwh:
+        return 0.0
+    kept = (1.0 - bat.decay_per_step) * soc
+    if np.isclose(price_per_kwh, cheapest_per_kwh, rtol=0.0, atol=1e-12):
+        eta = bat.efficiency if bat.model == "paper" else bat.charge_efficiency
+        room_kwh = max(0.0, bat.soc_max - kept) * bat.capacity_kwh
+        return float(min(bat.charge_max_kw, room_kwh / (eta * dt_h)))
+    if np.isclose(price_per_kwh, dearest_per_kwh, rtol=0.0, atol=1e-12):
+        stored_kwh = max(0.0, kept - bat.soc_min) * bat.capacity_kwh
+        # energy delivered per unit of SOC: ρ (paper) or η_d (split)
+        if bat.model == "paper":
+            deliverable_kw = stored_kwh / (bat.efficiency * dt_h)
+        else:
+            deliverable_kw = stored_kwh * bat.discharge_efficiency / dt_h
+        return -float(min(bat.discharge_max_kw, deliverable_kw, max(0.0, demand_kw)))
+    return 0.0
+
+
+class Thermostat:
+    """The rule-based baseline controller (no optimisation).
+
+    occupied: occupancy of each step of the run, in the order in which :meth:`step` is
+    called (the closed loop calls it once per step, from step 0); cheapest_per_kwh,
+    dearest_per_kwh: the tariff's lowest and highest prices [currency/kWh].
+    """
+
+    def __init__(
+        self,
+        structure: Structure,
+        law: ThermostatLaw,
+        occupied: np.ndarray,
+        cheapest_per_kwh: float,
+        dearest_per_kwh: float,
+    ) -> None:
+        self.st = structure
+        self.law = law
+        self.occupied = np.asarray(occupied, dtype=bool)
+        self.cheapest_per_kwh = float(cheapest_per_kwh)
+        self.dearest_per_kwh = float(dearest_per_kwh)
+        self.k = 0  # the step the next call is for
+        self.integral_k_s = np.zeros(len(structure.supply_air_temp_c))
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """What the thermostat carries to the next step: its step count and integral."""
+        return {"k": np.asarray(self.k), "integral_k_s": self.integral_k_s.copy()}
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` (a resumed run)."""
+        self.k = int(saved["k"])
+        self.integral_k_s = np.array(saved["integral_k_s"], dtype=float)
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        st = self.st
+        if self.k >= len(self.occupied):
+            raise RuntimeError(
+                f"thermostat called for step {self.k} of a {len(self.occupied)}-step run"
+            )
+        rooms = state.temps_c[st.thermal.zone_index]
+        t_out = float(data.disturbances[0, 0])
+        if self.occupied[self.k]:
+            raw, flow, e = pi_flow(self.law, st, rooms, self.integral_k_s)
+            flow = limit_hvac_power(st, flow, rooms, t_out)
+            # anti-windup: integrate only where the flow is not held at a limit that
+            # the error pushes against
+            pushing_up = (e > 0) & (flow < raw - 1e-12)
+            pushing_down = (e < 0) & (flow > raw + 1e-12)
+            hold = pushing_up | pushing_down
+            self.integral_k_s = np.where(
+                hold, self.integral_k_s, self.integral_k_s + e * st.thermal.dt_s
+            )
+        else:
+            flow = np.zeros_like(rooms)
+            self.integral_k_s = np.zeros_like(rooms)
+        p_bat = 0.0
+        if st.battery is not None:
+            if state.soc is None:
+                raise ValueError("the structure has a battery but the state no SOC")
+            demand = (
+                hvac_power_kw(st, flow, rooms, t_out)
+                + float(data.load_kw[0])
+                - float(data.pv_kw[0])
+            )
+            p_bat = battery_rule_kw(
+                st.battery,
+                state.soc,
+                float(data.price_per_kwh[0]),
+                self.cheapest_per_kwh,
+                self.dearest_per_kwh,
+                st.dt_h,
+                demand,
+            )
+        self.k += 1
+        return Decision(
+            control=Control(flow_kg_s=flow, battery_power_kw=p_bat),
+            plan=None,
+            status=STATUS,
+            iterations=None,
+            objective=float("nan"),
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=0.0,
+        )
+
+
+def setpoint_of(scenario: Scenario) -> float:
+    """The configured set-point [°C], or three quarters up the occupied comfort band;
+    a :class:`~hvacsim.errors.ScenarioError` if it lies outside that band."""
+    lo, hi = scenario.occupancy.comfort_occupied_c
+    sp = scenario.controller.thermostat.setpoint_c
+    if sp is None:
+        return lo + 0.75 * (hi - lo)
+    if not lo <= sp <= hi:
+        raise ScenarioError(
+            f"the thermostat set-point {sp} °C lies outside the occupied comfort band "
+            f"[{lo}, {hi}] °C (occupancy.comfort_occupied_c)",
+            key="controller.thermostat.setpoint_c",
+        )
+    return float(sp)
+
+
+def make_thermostat(scenario: Scenario, structure: Structure) -> Thermostat:
+    """The thermostat of a scenario: its law, the run's occupancy and the tariff's extremes."""
+    cfg = scenario.controller.thermostat
+    law = ThermostatLaw(
+        setpoint_c=setpoint_of(scenario),
+        proportional_gain_kg_s_per_k=cfg.proportional_gain_kg_s_per_k,
+        integral_time_s=cfg.integral_time_s,
+    )
+    index = scenario.time.index(scenario.time.n_steps)
+    spans = [(parse_clock(a), parse_clock(b)) for a, b in scenario.occupancy.occupied]
+    occupied = schedule.in_intervals(schedule.minutes_of_day(index), spans)
+    prices = [float(p) for _, _, p in scenario.tariff.tou]
+    log.info(
+        "thermostat: set-point %.2f °C, K_p %.3g kg/s per K, T_i %s; battery charges at "
+        "%.4g and discharges at %.4g %s/kWh",
+        law.setpoint_c,
+        law.proportional_gain_kg_s_per_k,
+        "none" if law.integral_time_s is None else f"{law.integral_time_s:g} s",
+        min(prices),
+        max(prices),
+        scenario.tariff.currency,
+    )
+    return Thermostat(structure, law, occupied, min(prices), max(prices))
