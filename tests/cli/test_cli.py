@@ -23,12 +23,19 @@ def test_validate_ok(scenarios_dir):
     assert "96 steps" in r.output
 
 
+def _is_sweep(path) -> bool:
+    import yaml
+
+    return "base" in (yaml.safe_load(path.read_text()) or {})
+
+
 def test_every_shipped_scenario_validates(scenarios_dir):
-    files = sorted(scenarios_dir.glob("*.yaml"))
-    assert len(files) >= 8
+    files = [f for f in sorted(scenarios_dir.glob("*.yaml")) if not _is_sweep(f)]
+    assert len(files) >= 9
     for f in files:
         r = invoke("validate", f)
         assert r.exit_code == 0, (f, r.output)
+        assert "warning" not in r.output, (f, r.output)
 
 
 @pytest.mark.parametrize(

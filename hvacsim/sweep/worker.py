@@ -1,0 +1,108 @@
+"""What a worker does with one case: run it in a temporary folder, return the files.
+
+:func:`execute_case` is the only function that crosses a process or machine boundary.
+Its argument and result are plain data (text, bytes, numbers), so it works the same in a
+local process pool and on a Dask worker that has nothing but ``pip install hvacsim``:
+no shared disk, the owner of the sweep folder writes the files.
+"""
+
+from __future__ import annotations
+
+import copy
+import os
+import socket
+import tempfile
+import threading
+import time
+import traceback
+from pathlib import Path
+from typing import Any
+
+import hvacsim
+
+# One case at a time per process: run_scenario attaches its run.log handler to the
+# process-wide "hvacsim" logger, and Pyomo's model building is not documented as
+# thread-safe. A Dask worker with several threads therefore runs its cases one after
+# the other; start workers with `--nthreads 1` and use more worker processes instead.
+_LOCK = threading.Lock()
+
+
+def make_task(
+    case_id: str,
+    scenario_data: dict[str, Any],
+    *,
+    plots: bool,
+    data_files: dict[str, str] | None = None,
+) -> dict[str, Any]:
+    """The payload of one case: its raw scenario data (plain YAML data, validated on the
+    owner and again on the worker). ``data_files`` (section -> path) are read here and
+    sent along, for workers that do not see the owner's disk."""
+    files = {}
+    for section, path in (data_files or {}).items():
+        files[section] = {"name": Path(path).name, "content": Path(path).read_bytes()}
+    return {
+        "case_id": case_id,
+        "scenario_data": scenario_data,
+        "plots": plots,
+        "data_files": files,
+    }
+
+
+def failure(task: dict[str, Any], message: str, tb: str = "") -> dict[str, Any]:
+    """A result for a case that could not even be started or whose worker died."""
+    return {
+        "case_id": task["case_id"],
+        "status": "failed",
+        "error": message,
+        "traceback": tb,
+        "files": {},
+        "wall_time_s": None,
+        "worker": "",
+        "hvacsim_version": "",
+    }
+
+
+def execute_case(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one case; return ``{case_id, status, error, traceback, files, wall_time_s,
+    worker, hvacsim_version}``. ``files`` maps each output file's name to its bytes
+    (for a failed case, whatever had been written, e.g. run.log). A failure of the case
+    itself is returned, not raised."""
+    from hvacsim.runner import run_scenario
+    from hvacsim.scenario import validate_data
+
+    with _LOCK, tempfile.TemporaryDirectory(prefix="hvacsim-case-") as tmp:
+        t0 = time.perf_counter()
+        run_dir = Path(tmp) / "run"
+        status, error, tb = "ok", "", ""
+        try:
+            data = copy.deepcopy(task["scenario_data"])
+            if task.get("data_files"):
+                inputs = Path(tmp) / "inputs"
+                inputs.mkdir()
+                for section, f in task["data_files"].items():
+                    p = inputs / f"{section}-{f['name']}"
+                    p.write_bytes(f["content"])
+                    data[section]["csv"] = str(p)
+            scenario = validate_data(data, file=f"case {task['case_id']}")
+            run_scenario(scenario, run_dir, force=True, plots=task["plots"])
+        except Exception as exc:  # the case failed; the worker goes on
+            status, error = "failed", f"{type(exc).__name__}: {exc}"
+            tb = traceback.format_exc()
+        wall = time.perf_counter() - t0
+        files = {}
+        if run_dir.is_dir():
+            files = {
+                p.name: p.read_bytes()
+                for p in sorted(run_dir.iterdir())
+                if p.is_file() and not p.name.startswith(".")  # no half-written temp files
+            }
+    return {
+        "case_id": task["case_id"],
+        "status": status,
+        "error": error,
+        "traceback": tb,
+        "files": files,
+        "wall_time_s": wall,
+        "worker": f"{socket.gethostname()}:{os.getpid()}",
+        "hvacsim_version": hvacsim.__version__,
+    }
