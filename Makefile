@@ -1,14 +1,17 @@
 # hvacsim: set-up and everyday commands.
 #   make install   virtual environment in .venv, Python packages, system packages, PyNumero build
 #   make test      the test suite
+#   make bench     the speed benchmark, parts 1-3 (needs `.venv/bin/pip install -e '.[bench]'`)
+#   make bench-year  part 4: a chained year through `hvacsim sweep` (about an hour)
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
-APT_PACKAGES := libamplsolver-dev cmake g++ make
+# chromium: the headless browser that tests/integration/test_report.py renders report.html in
+APT_PACKAGES := libamplsolver-dev cmake g++ make chromium
 PYNUMERO_LIB := $(VENV)/lib/libpynumero_ASL.so
 
-.PHONY: install system-packages venv pynumero test lint format clean-build check-solver
+.PHONY: install system-packages venv pynumero test lint format clean-build check-solver bench bench-year
 
 install: system-packages venv pynumero check-solver
 
@@ -50,6 +53,14 @@ check-solver:
 
 test:
 	$(PY) -m pytest -q
+
+# benchmarks/README.md; writes benchmarks/results/<date>.{json,md} and <date>-scaling.png
+bench:
+	@$(PY) -c 'import casadi, do_mpc' 2>/dev/null || { echo "make bench needs the bench extra: $(VENV)/bin/pip install -e '.[bench]'"; exit 1; }
+	$(PY) benchmarks/bench.py $(BENCH_ARGS)
+
+bench-year:
+	$(PY) benchmarks/year.py $(BENCH_ARGS)
 
 lint:
 	$(VENV)/bin/ruff check hvacsim tests

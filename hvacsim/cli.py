@@ -74,15 +74,7 @@ def run(
 
     _setup_logging(verbose, quiet)
     live = not quiet and sys.stderr.isatty()
-
-    def progress(row: dict) -> None:
-        if live:
-            typer.echo(
-                f"\rstep {row['step'] + 1}  {row['time'][:16]}  "
-                f"solve {row['solve_time_s']:.2f} s  {row['solver_status'][:24]:<24}",
-                nl=False,
-                err=True,
-            )
+    bar = _RunProgress(verbose) if live else None
 
     try:
         if resume is not None:
@@ -91,23 +83,132 @@ def run(
                     "--resume takes the run folder only: the scenario is its "
                     "scenario.resolved.yaml (no SCENARIO, --set, --out or --force)"
                 )
-            result = resume_run(resume, plots=not no_plots, on_step=progress)
+            if bar is not None:
+                from hvacsim.io.results import RESOLVED, check_resumable
+
+                check_resumable(resume)  # before the bar: resume_run checks again
+                bar.start(_load(resume / RESOLVED, []), resume)
+            on_step = bar.update if bar is not None else None
+            try:
+                result = resume_run(resume, plots=not no_plots, on_step=on_step)
+            finally:
+                if bar is not None:
+                    bar.stop()
         else:
             if scenario is None:
                 raise HvacsimError("give a SCENARIO file (or --resume DIR)")
             sc = _load(scenario, set_)
             out_dir = out if out is not None else default_out_dir(sc)
-            result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=progress)
+            if bar is not None:
+                bar.start(sc, None)
+            on_step = bar.update if bar is not None else None
+            try:
+                result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=on_step)
+            finally:
+                if bar is not None:
+                    bar.stop()
     except HvacsimError as exc:
         raise _fail(exc) from None
-    if live:
-        typer.echo("", err=True)
     k = result.kpis
+    bill = ""
+    if k.get("demand_cost"):
+        bill = f", demand {k['demand_cost']:.4f}, bill {k['total_bill']:.4f} {k['currency']}"
     typer.echo(
-        f"{result.out_dir}: cost {k['total_cost']:.4f} {k['currency']}, "
+        f"{result.out_dir}: cost {k['total_cost']:.4f} {k['currency']}{bill}, "
         f"discomfort {k['thermal_discomfort_kh']:.4f} K·h, "
         f"peak {k['peak_grid_power_kw']:.3f} kW, solver failures {k['solver_failures']}"
     )
+
+
+class _RunProgress:
+    """A rich progress bar on stderr for `hvacsim run`: step, simulated local time, the
+    last step's solve time and the energy cost so far. Log records go through rich
+    while it is shown, so that they do not tear the bar."""
+
+    def __init__(self, verbose: bool) -> None:
+        from rich.console import Console
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        self.verbose = verbose
+        self.console = Console(stderr=True)
+        self.progress = Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("steps  {task.fields[sim_time]}"),
+            TextColumn("solve {task.fields[solve]}"),
+            TextColumn("cost {task.fields[cost]}"),
+            TimeElapsedColumn(),
+            TextColumn("ETA"),
+            TimeRemainingColumn(),
+            console=self.console,
+            transient=False,
+        )
+        self.task = None
+        self.cost = 0.0
+        self.currency = ""
+        self.resume_dir: Path | None = None
+        self._handlers: list[logging.Handler] = []
+
+    def start(self, scenario, resume_dir: Path | None) -> None:
+        from rich.logging import RichHandler
+
+        root = logging.getLogger("hvacsim")
+        self._handlers = [
+            h
+            for h in root.handlers
+            if isinstance(h, logging.StreamHandler) and not isinstance(h, logging.FileHandler)
+        ]
+        for h in self._handlers:
+            root.removeHandler(h)
+        self._rich = RichHandler(console=self.console, show_path=False, show_time=False)
+        self._rich.setLevel(logging.DEBUG if self.verbose else logging.INFO)
+        root.addHandler(self._rich)
+        self.currency = scenario.tariff.currency
+        self.resume_dir = resume_dir
+        self.task = self.progress.add_task(
+            scenario.name,
+            total=scenario.time.n_steps,
+            sim_time="–",
+            solve="–",
+            cost=f"0.0000 {self.currency}",
+        )
+        self.progress.start()
+
+    def update(self, row: dict) -> None:
+        if self.task is None:
+            return
+        if self.resume_dir is not None:  # the steps run before the interruption
+            import pandas as pd
+
+            trace = pd.read_csv(self.resume_dir / "trace.csv", usecols=["step", "cost"])
+            self.cost = float(trace.loc[trace["step"] < row["step"], "cost"].sum())
+            self.resume_dir = None
+        self.cost += float(row["cost"])
+        self.progress.update(
+            self.task,
+            completed=row["step"] + 1,
+            sim_time=str(row["time"])[:16].replace("T", " "),
+            solve=f"{row['solve_time_s']:.2f} s",
+            cost=f"{self.cost:.4f} {self.currency}",
+        )
+
+    def stop(self) -> None:
+        if self.task is None:
+            return
+        self.progress.stop()
+        root = logging.getLogger("hvacsim")
+        root.removeHandler(self._rich)
+        for h in self._handlers:
+            root.addHandler(h)
+        self.task = None
 
 
 @app.command()
@@ -170,6 +271,300 @@ def export(
         raise _fail(exc) from None
     write_json(output, problem)
     typer.echo(f"{output}: step {step}, objective {problem['objective_value']}")
+
+
+@app.command()
+def compare(
+    scenario: Annotated[Path, typer.Argument(help="scenario YAML file")],
+    controllers: Annotated[
+        str,
+        typer.Option(
+            "--controllers",
+            "-c",
+            help="comma-separated controllers: nl-empc, linear-mpc, thermostat, each also "
+            "as <kind>-perfect (told the true disturbances) or <kind>-noisy",
+        ),
+    ] = "nl-empc,linear-mpc,thermostat",
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", "-o", help="output folder (default results/<name>-comparison)"),
+    ] = None,
+    force: Annotated[bool, typer.Option("--force", help="overwrite a previous comparison")] = False,
+    set_: SetOpt = None,
+    no_plots: Annotated[
+        bool, typer.Option("--no-plots", help="skip each run's figures (not the comparison's)")
+    ] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
+    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
+) -> None:
+    """Run several controllers on the same scenario and true disturbances; write
+    DIR/<controller>/ runs, DIR/comparison.csv and DIR/fig_comparison.png."""
+    from hvacsim.compare import parse_controllers, run_comparison
+
+    _setup_logging(verbose, quiet)
+
+    def started(name: str, i: int, n: int) -> None:
+        if not quiet:
+            typer.echo(f"[{i + 1}/{n}] {name} …", err=True)
+
+    try:
+        variants = parse_controllers(controllers)
+        res = run_comparison(
+            scenario,
+            variants,
+            out,
+            overrides=set_ or [],
+            force=force,
+            plots=not no_plots,
+            on_run=started,
+        )
+    except HvacsimError as exc:
+        raise _fail(exc) from None
+    t = res.table
+    cur = str(t["currency"].iloc[0])
+    typer.echo(f"{res.out_dir / 'comparison.csv'}:")
+    typer.echo(
+        f"  {'controller':<20} {'cost [' + cur + ']':>11} {'discomfort [K·h]':>17} "
+        f"{'saving vs thermostat':>21} {'failures':>8}"
+    )
+    for _, r in t.iterrows():
+        pct = r["cost_saving_vs_thermostat_pct"]
+        saving = "" if pct != pct else f"{pct:.1f} %"
+        typer.echo(
+            f"  {r['controller']:<20} {r['total_cost']:>11.4f} "
+            f"{r['thermal_discomfort_kh']:>17.4f} {saving:>21} {int(r['solver_failures']):>8}"
+        )
+
+
+@app.command()
+def sweep(
+    spec: Annotated[Path, typer.Argument(help="sweep YAML file (docs/sweeps.md)")],
+    out: Annotated[
+        Path | None, typer.Option("--out", "-o", help="sweep folder (default results/<name>)")
+    ] = None,
+    workers: Annotated[
+        int | None,
+        typer.Option(
+            "--workers",
+            "-j",
+            help="local worker processes (default: the number of cores); 0 runs the cases "
+            "in this process, one after another (for debugging)",
+        ),
+    ] = None,
+    scheduler: Annotated[
+        str | None,
+        typer.Option(
+            "--scheduler",
+            help="run on a Dask cluster: tcp://HOST:PORT of a running `dask scheduler`, "
+            "or 'local' for a LocalCluster of --workers processes",
+        ),
+    ] = None,
+    chain: Annotated[
+        bool | None,
+        typer.Option(
+            "--chain/--no-chain",
+            help="run the cases in order, each from the previous one's final temperatures "
+            "and SOC (default: the file's chain:)",
+        ),
+    ] = None,
+    pivot: Annotated[
+        tuple[str, str, str] | None,
+        typer.Option(
+            "--pivot",
+            metavar="ROWKEY COLKEY METRIC",
+            help="write table.md: METRIC of each case by ROWKEY × COLKEY",
+        ),
+    ] = None,
+    no_plots: Annotated[
+        bool, typer.Option("--no-plots", help="skip each case's figures (not sweep.png)")
+    ] = False,
+    dry_run: Annotated[
+        bool, typer.Option("--dry-run", help="validate and list the cases; run nothing")
+    ] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
+    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
+) -> None:
+    """Run every case of a sweep file: DIR/cases/<id>/ (as `hvacsim run`), DIR/summary.csv,
+    and table.md / sweep.png where they apply. Complete cases are not run again. Exit
+    status 1 if a case failed."""
+    from hvacsim.sweep import run_sweep
+    from hvacsim.sweep.engine import sweep_status
+
+    _setup_logging(verbose, quiet)
+    if dry_run:
+        try:
+            plan = sweep_status(spec, out, chain=chain, pivot=pivot)
+        except HvacsimError as exc:
+            raise _fail(exc) from None
+        for case, state in plan:
+            typer.echo(f"{case.id:<40} {state:<14} {case.label}")
+        n_run = sum(s != "complete" for _, s in plan)
+        typer.echo(f"{spec}: ok, {len(plan)} cases, {n_run} to run")
+        return
+
+    live = not quiet and sys.stderr.isatty()
+    bar = None
+    if live:
+        from rich.console import Console
+        from rich.logging import RichHandler
+        from rich.progress import (
+            BarColumn,
+            MofNCompleteColumn,
+            Progress,
+            TextColumn,
+            TimeElapsedColumn,
+            TimeRemainingColumn,
+        )
+
+        console = Console(stderr=True)
+        root = logging.getLogger("hvacsim")
+        for h in [h for h in root.handlers if isinstance(h, logging.StreamHandler)]:
+            if not isinstance(h, logging.FileHandler):
+                root.removeHandler(h)
+        rich_handler = RichHandler(console=console, show_path=False, show_time=False)
+        rich_handler.setLevel(logging.DEBUG if verbose else logging.INFO)
+        root.addHandler(rich_handler)
+        bar = Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.fields[counts]}"),
+            TimeElapsedColumn(),
+            TextColumn("ETA"),
+            TimeRemainingColumn(),
+            console=console,
+        )
+    task_id = None
+
+    def progress(p, result) -> None:
+        nonlocal task_id
+        if bar is None:
+            return
+        counts = f"done {p.done}, failed {p.failed}, remaining {p.remaining}"
+        if task_id is None:  # cases complete from an earlier run do not count for the ETA
+            task_id = bar.add_task("sweep", total=p.total, completed=p.done, counts=counts)
+        else:
+            bar.update(task_id, completed=p.done + p.failed, counts=counts)
+
+    try:
+        if bar is not None:
+            bar.start()
+        try:
+            res = run_sweep(
+                spec,
+                out,
+                workers=workers,
+                scheduler=scheduler,
+                pivot=pivot,
+                chain=chain,
+                plots=not no_plots,
+                on_progress=progress,
+            )
+        finally:
+            if bar is not None:
+                bar.stop()
+    except HvacsimError as exc:
+        raise _fail(exc) from None
+    except KeyboardInterrupt:
+        typer.echo("interrupted: run the same command again to finish the sweep", err=True)
+        raise typer.Exit(130) from None
+    n_ok = sum(r.status == "ok" for r in res.cases)
+    typer.echo(
+        f"{res.out_dir}: {len(res.cases)} cases, {n_ok} ok, {res.failed} failed "
+        f"({res.executed} run now, {res.skipped} complete before)"
+    )
+    written = [res.summary_path, res.table_path, res.figure_path]
+    typer.echo("  " + ", ".join(str(p) for p in written if p is not None))
+    for r in res.cases:
+        if r.status == "failed":
+            typer.echo(f"  failed: {r.case.id}: {r.error}")
+    if res.table_path is not None:
+        typer.echo("")
+        typer.echo(res.table_path.read_text(encoding="utf-8").rstrip())
+    if not res.ok:
+        raise typer.Exit(1)
+
+
+@app.command()
+def schema(
+    output: Annotated[
+        Path | None, typer.Option("-o", "--output", help="write to this file instead of stdout")
+    ] = None,
+) -> None:
+    """Print the scenario file's JSON Schema (every key, its type, default and unit)."""
+    from hvacsim.scenario import scenario_json_schema
+
+    text = json.dumps(scenario_json_schema(), indent=2, ensure_ascii=False)
+    if output is None:
+        typer.echo(text)
+    else:
+        output.write_text(text + "\n", encoding="utf-8")
+        typer.echo(str(output))
+
+
+TEMPLATES = ("paper", "two-zone", "office")
+
+
+@app.command()
+def init(
+    name: Annotated[
+        str, typer.Argument(help="scenario name; writes NAME.yaml (or NAME if it ends in .yaml)")
+    ],
+    template: Annotated[
+        str, typer.Option("--template", "-t", help=f"one of: {', '.join(TEMPLATES)}")
+    ] = "paper",
+) -> None:
+    """Write a commented scenario file to start from (never overwrites a file)."""
+    import re
+    from importlib.resources import files
+
+    path = Path(name)
+    if path.suffix not in (".yaml", ".yml"):
+        path = path.with_name(path.name + ".yaml")
+    stem = path.stem
+    if template not in TEMPLATES:
+        raise _fail(
+            ScenarioError(f"unknown template {template!r}; expected one of {', '.join(TEMPLATES)}")
+        )
+    if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9._-]*", stem):
+        raise _fail(
+            ScenarioError(
+                f"expected a name of letters, digits, '.', '_' or '-' (it names the output "
+                f"folder results/NAME), found {stem!r}"
+            )
+        )
+    if path.exists():
+        raise _fail(
+            ScenarioError("the file exists; pick another name or remove it", file=str(path))
+        )
+    if not path.parent.is_dir():
+        raise _fail(ScenarioError(f"folder {path.parent} does not exist", file=str(path)))
+    text = (files("hvacsim") / "templates" / f"{template}.yaml").read_text(encoding="utf-8")
+    text = text.replace("__NAME__", stem)
+    try:
+        with path.open("x", encoding="utf-8") as fh:  # exclusive: never overwrite
+            fh.write(text)
+    except FileExistsError:
+        raise _fail(ScenarioError("the file exists; pick another name", file=str(path))) from None
+    try:
+        sc = _load(path, [])
+    except HvacsimError as exc:  # a template that does not validate is a bug
+        path.unlink()
+        raise _fail(exc, 1) from None
+    typer.echo(
+        f"{path}: {template} template ({sc.time.n_steps} steps of {sc.time.step}); "
+        f"check it with `hvacsim validate {path}`, run it with `hvacsim run {path}`"
+    )
+
+
+@app.command()
+def report(run_dir: Annotated[Path, typer.Argument(help="a run's output folder")]) -> None:
+    """Rewrite a run's report.html (scenario summary, KPIs and figures in one file)."""
+    from hvacsim.report import write_report
+
+    if not (run_dir / "kpis.json").exists():
+        raise _fail(ScenarioError("no kpis.json: not a finished run folder", file=str(run_dir)))
+    typer.echo(str(write_report(run_dir)))
 
 
 @app.command()

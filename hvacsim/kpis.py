@@ -55,3 +55,50 @@ def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dic
             "max": int(iters.max()) if len(iters) else 0,
         },
     }
+
+
+def bill_kpis(
+    trace: pd.DataFrame,
+    demand_charge_per_kw: float,
+    billing_period: str = "run",
+    timezone: str = "UTC",
+    demand_interval_h: float = 0.25,
+    dt_h: float = 0.25,
+) -> dict[str, Any]:
+    """The electricity bill of a trace: energy cost, demand cost and their sum.
+
+    The demand of a billing period (the run, or each local calendar month) is the
+    highest mean grid power over one demand interval. The schema requires the step to
+    be a whole number of demand intervals, and the grid power is held over each step,
+    so every interval's mean is the grid power of the step that holds it and the
+    demand is the period's highest ``grid_power_kw``.
+    demand_cost = demand_charge_per_kw · Σ over periods of the period's demand.
+    """
+    if dt_h + 1e-12 < demand_interval_h:
+        raise ValueError("the step must be a whole number of demand intervals")
+    energy = float(trace["cost"].sum())
+    grid = trace["grid_power_kw"].astype(float).to_numpy()
+    if billing_period == "run":
+        labels = np.array(["run"] * len(trace))
+    else:
+        t = pd.to_datetime(trace["time"], format="ISO8601", utc=True).dt.tz_convert(timezone)
+        labels = t.dt.strftime("%Y-%m").to_numpy()
+    periods = []
+    for label in dict.fromkeys(labels):  # in order of appearance
+        sel = labels == label
+        peak = float(grid[sel].max())
+        periods.append(
+            {
+                "period": str(label),
+                "peak_demand_kw": peak,
+                "demand_cost": demand_charge_per_kw * peak,
+            }
+        )
+    demand = float(sum(p["demand_cost"] for p in periods))
+    return {
+        "energy_cost": energy,
+        "demand_cost": demand,
+        "total_bill": energy + demand,
+        "demand_charge_per_kw": float(demand_charge_per_kw),
+        "billing_periods": periods,
+    }

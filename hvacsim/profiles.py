@@ -16,6 +16,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from hvacsim.errors import DataError
+from hvacsim.io.epw import EpwLocation, read_epw_steps
 from hvacsim.io.timeseries import read_csv_series
 from hvacsim.physics import pv as pv_model
 from hvacsim.physics import schedule, weather
@@ -26,6 +28,9 @@ log = logging.getLogger(__name__)
 NOISY = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw")
 NON_NEGATIVE = ("solar_w_m2", "internal_gain_w", "load_kw")
 DISTURBANCE_COLUMNS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
+# weather columns that a CSV file may add (used by pv.model pvwatts)
+WEATHER_OPTIONAL = ("dni_w_m2", "dhi_w_m2", "wind_speed_m_s")
+HOUR = pd.Timedelta("1h")
 
 
 @dataclass(frozen=True)
@@ -45,6 +50,8 @@ class Profiles:
     forecast: pd.DataFrame
     truth: pd.DataFrame
     clipped_steps: dict[str, int] = field(default_factory=dict)
+    # occupied fraction of each step in [0, 1] (0/1 from daily intervals); None: occupied
+    occupied_fraction: np.ndarray | None = None
 
 
 def profile_length(scenario: Scenario) -> int:
@@ -55,48 +62,138 @@ def profile_length(scenario: Scenario) -> int:
     return n + scenario.horizon_steps
 
 
+def _columns_of(path: str) -> list[str]:
+    """The header of a CSV file ([] if it cannot be read: read_csv_series then says why)."""
+    try:
+        return [c.strip() for c in pd.read_csv(path, nrows=0).columns]
+    except Exception:
+        return []
+
+
+def _blend(fraction: np.ndarray, occupied: float, unoccupied: float) -> np.ndarray:
+    """unoccupied + fraction · (occupied − unoccupied), exact at fractions 0 and 1."""
+    mixed = unoccupied + fraction * (occupied - unoccupied)
+    return np.where(fraction == 1.0, occupied, np.where(fraction == 0.0, unoccupied, mixed))
+
+
+def _weather(
+    scenario: Scenario, index: pd.DatetimeIndex, step: pd.Timedelta, minutes: np.ndarray
+) -> tuple[pd.DataFrame, EpwLocation | None]:
+    """Outdoor temperature, GHI (solar_w_m2) and, where the source has them, DNI, DHI and
+    wind speed (dni_w_m2, dhi_w_m2, wind_speed_m_s), one row per step of ``index``."""
+    w = scenario.weather
+    out = pd.DataFrame(index=index)
+    if w.builtin == "paper-summer-day":
+        t_out, solar = weather.step_means(weather.paper_summer_day, minutes / 60.0, step / HOUR)
+        out["outdoor_temp_c"], out["solar_w_m2"] = t_out, solar
+        return out, None
+    if w.epw is not None:
+        year = scenario.time.index(1)[0].year if w.coerce_year else None
+        data, location = read_epw_steps(w.epw, index[:-1], step, "weather.epw", year)
+        return data.reindex(index), location
+    header = _columns_of(w.csv)
+    optional = [c for c in WEATHER_OPTIONAL if c in header]
+    if ("dni_w_m2" in optional) != ("dhi_w_m2" in optional):
+        raise DataError(
+            "give both dni_w_m2 and dhi_w_m2 (irradiance components), or neither",
+            file=w.csv,
+            key="weather.csv",
+        )
+    data = read_csv_series(
+        w.csv, ["outdoor_temp_c", "solar_w_m2", *optional], index[:-1], step, "weather.csv"
+    )
+    for col in ("solar_w_m2", *optional):
+        _non_negative(data[col], w.csv, "weather.csv", col)
+    return data.reindex(index), None
+
+
+def _non_negative(values: pd.Series, path: str, key: str, col: str) -> None:
+    neg = values.to_numpy(float) < 0
+    if neg.any():
+        at = values.index[np.flatnonzero(neg)[0]]
+        raise DataError(
+            f"{col} must not be negative; the step from {at.isoformat()} averages "
+            f"{values.iloc[np.flatnonzero(neg)[0]]:g}",
+            file=path,
+            key=key,
+        )
+
+
 def build_profiles(scenario: Scenario) -> Profiles:
     """Expand a scenario's schedules, weather, loads, PV and forecast error to steps."""
     length = profile_length(scenario)
     tc = scenario.time
     index = tc.index(length)
     step = tc.step_td
-    step_h = tc.dt_s / 3600.0
     minutes = schedule.minutes_of_day(index)
 
-    occ_spans = [(parse_clock(a), parse_clock(b)) for a, b in scenario.occupancy.occupied]
-    occupied = schedule.in_intervals(minutes, occ_spans)
-    band_unocc = scenario.occupancy.comfort_unoccupied_c
+    occ = scenario.occupancy
+    if occ.csv is not None:
+        frac_s = read_csv_series(occ.csv, ["occupied"], index, step, "occupancy.csv")["occupied"]
+        bad = (frac_s < 0) | (frac_s > 1)
+        if bad.any():
+            i = int(np.flatnonzero(bad.to_numpy())[0])
+            raise DataError(
+                "occupied must be 0/1 or a fraction in [0, 1]; the step from "
+                f"{index[i].isoformat()} averages {frac_s.iloc[i]:g}",
+                file=occ.csv,
+                key="occupancy.csv",
+            )
+        fraction = frac_s.to_numpy(float)
+        occupied = fraction > 0
+    else:
+        occ_spans = [(parse_clock(a), parse_clock(b)) for a, b in occ.occupied]
+        occupied = schedule.in_intervals(minutes, occ_spans)
+        fraction = occupied.astype(float)
+    band_unocc = occ.comfort_unoccupied_c
     lo, hi = schedule.comfort_bands(
         occupied,
-        tuple(scenario.occupancy.comfort_occupied_c),
+        tuple(occ.comfort_occupied_c),
         tuple(band_unocc) if band_unocc is not None else None,
     )
-    tou = [(parse_clock(a), parse_clock(b), float(p)) for a, b, p in scenario.tariff.tou]
-    price = schedule.tou_prices(minutes, tou)
+    tariff = scenario.tariff
+    if tariff.csv is not None:
+        price = (
+            read_csv_series(tariff.csv, ["price_per_kwh"], index[:-1], step, "tariff.csv")[
+                "price_per_kwh"
+            ]
+            .reindex(index)
+            .to_numpy(float)
+        )
+        negative = int((price[:-1] < 0).sum())
+        if negative:
+            log.info("tariff.csv: %d steps have a negative energy price", negative)
+    else:
+        tou = [(parse_clock(a), parse_clock(b), float(p)) for a, b, p in tariff.tou]
+        price = schedule.tou_prices(minutes, tou)
 
     fc = pd.DataFrame(index=index)
-    w = scenario.weather
-    if w.builtin == "paper-summer-day":
-        t_out, solar = weather.step_means(weather.paper_summer_day, minutes / 60.0, step_h)
-        fc["outdoor_temp_c"], fc["solar_w_m2"] = t_out, solar
-    else:
-        data = read_csv_series(
-            w.csv, ["outdoor_temp_c", "solar_w_m2"], index[:-1], step, "weather.csv"
+    met, epw_location = _weather(scenario, index, step, minutes)
+    fc["outdoor_temp_c"], fc["solar_w_m2"] = met["outdoor_temp_c"], met["solar_w_m2"]
+    if occ.internal_gain_csv is not None:
+        gains_s = read_csv_series(
+            occ.internal_gain_csv,
+            ["internal_gain_w"],
+            index[:-1],
+            step,
+            "occupancy.internal_gain_csv",
+        )["internal_gain_w"]
+        _non_negative(
+            gains_s, occ.internal_gain_csv, "occupancy.internal_gain_csv", "internal_gain_w"
         )
-        fc["outdoor_temp_c"] = data["outdoor_temp_c"].reindex(index)
-        fc["solar_w_m2"] = data["solar_w_m2"].reindex(index)
-    gains = scenario.occupancy.internal_gain_w
-    fc["internal_gain_w"] = np.where(occupied, gains["occupied"], gains["unoccupied"])
+        fc["internal_gain_w"] = gains_s.reindex(index)
+    else:
+        gains = occ.internal_gain_w
+        fc["internal_gain_w"] = _blend(fraction, gains["occupied"], gains["unoccupied"])
     ld = scenario.loads
     if ld.inflexible_kw is not None:
-        fc["load_kw"] = np.where(
-            occupied, ld.inflexible_kw["occupied"], ld.inflexible_kw["unoccupied"]
+        fc["load_kw"] = _blend(
+            fraction, ld.inflexible_kw["occupied"], ld.inflexible_kw["unoccupied"]
         )
     else:
-        fc["load_kw"] = read_csv_series(ld.csv, ["load_kw"], index[:-1], step, "loads.csv")[
-            "load_kw"
-        ].reindex(index)
+        load_s = read_csv_series(ld.csv, ["load_kw"], index[:-1], step, "loads.csv")["load_kw"]
+        _non_negative(load_s, ld.csv, "loads.csv", "load_kw")
+        fc["load_kw"] = load_s.reindex(index)
 
     rng = np.random.default_rng(scenario.forecast_error.seed)
     eps = rng.standard_normal((length, len(NOISY)))
@@ -123,10 +220,80 @@ def build_profiles(scenario: Scenario) -> Profiles:
         fc["pv_kw"] = truth["pv_kw"] = 0.0
     elif pv.csv is not None:
         profile = read_csv_series(pv.csv, ["pv_kw"], index[:-1], step, "pv.csv")["pv_kw"]
+        _non_negative(profile, pv.csv, "pv.csv", "pv_kw")
         fc["pv_kw"] = truth["pv_kw"] = profile.reindex(index)
+    elif pv.model == "pvwatts":
+        fc["pv_kw"], truth["pv_kw"] = _pvwatts(scenario, fc, truth, met, epw_location, step)
     else:
         fc["pv_kw"] = pv_model.pv_power_kw(fc["solar_w_m2"].fillna(0.0), pv.rated_kw)
         truth["pv_kw"] = pv_model.pv_power_kw(truth["solar_w_m2"].fillna(0.0), pv.rated_kw)
         fc.loc[fc["solar_w_m2"].isna(), "pv_kw"] = np.nan
         truth.loc[truth["solar_w_m2"].isna(), "pv_kw"] = np.nan
-    return Profiles(index, occupied, lo, hi, price, fc, truth, clipped)
+    return Profiles(index, occupied, lo, hi, price, fc, truth, clipped, fraction)
+
+
+def _pvwatts(
+    scenario: Scenario,
+    fc: pd.DataFrame,
+    truth: pd.DataFrame,
+    met: pd.DataFrame,
+    epw_location: EpwLocation | None,
+    step: pd.Timedelta,
+) -> tuple[np.ndarray, np.ndarray]:
+    """PV power of the forecast and of the truth by pvlib's PVWatts chain [kW].
+
+    The sun's position is taken at each step's midpoint. Without DNI/DHI in the weather
+    (built-in profile, CSV without them) GHI is split by Erbs; with them, the truth's
+    components are the forecast's scaled by the true over the forecast GHI (all diffuse
+    where the forecast GHI is zero), so that DNI·cos z + DHI follows the true GHI.
+    """
+    pv = scenario.pv
+    loc = pv.location
+    if loc is not None:
+        lat, lon, alt = loc.latitude, loc.longitude, loc.altitude_m
+    else:  # the schema allows this only with an EPW file
+        lat, lon, alt = epw_location.latitude, epw_location.longitude, epw_location.altitude_m
+    has_parts = "dni_w_m2" in met and "dhi_w_m2" in met
+    wind = met["wind_speed_m_s"] if "wind_speed_m_s" in met else None
+    ok = fc[["solar_w_m2", "outdoor_temp_c"]].notna().all(axis=1).to_numpy().copy()
+    ok &= truth[["solar_w_m2", "outdoor_temp_c"]].notna().all(axis=1).to_numpy()
+    times = fc.index[ok] + step / 2
+    kw = dict(
+        rated_kw=pv.rated_kw,
+        tilt_deg=pv.tilt_deg,
+        azimuth_deg=pv.azimuth_deg,
+        latitude=lat,
+        longitude=lon,
+        altitude_m=alt,
+        losses_percent=pv.losses_percent,
+        temp_coefficient_per_k=pv.temp_coefficient_per_k,
+        dc_ac_ratio=pv.dc_ac_ratio,
+        inverter_efficiency=pv.inverter_efficiency,
+        albedo=pv.albedo,
+        sky_model=pv.sky_model,
+        mounting=pv.mounting,
+    )
+    wind_ok = pv.wind_speed_m_s if wind is None else wind.to_numpy(float)[ok]
+    out = []
+    for frame in (fc, truth):
+        ghi = frame["solar_w_m2"].to_numpy(float)[ok]
+        dni = dhi = None
+        if has_parts:
+            g0 = fc["solar_w_m2"].to_numpy(float)[ok]
+            d0n, d0h = met["dni_w_m2"].to_numpy(float)[ok], met["dhi_w_m2"].to_numpy(float)[ok]
+            ratio = np.divide(ghi, g0, out=np.zeros_like(ghi), where=g0 > 0)
+            dni = np.where(g0 > 0, d0n * ratio, 0.0)
+            dhi = np.where(g0 > 0, d0h * ratio, ghi)
+        power = pv_model.pvwatts_power_kw(
+            times,
+            ghi,
+            frame["outdoor_temp_c"].to_numpy(float)[ok],
+            wind_ok,
+            dni_w_m2=dni,
+            dhi_w_m2=dhi,
+            **kw,
+        )
+        full = np.full(len(frame), np.nan)
+        full[ok] = power
+        out.append(full)
+    return out[0], out[1]

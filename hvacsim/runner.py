@@ -11,8 +11,9 @@ import pandas as pd
 
 from hvacsim.checks import scenario_warnings
 from hvacsim.io import results
-from hvacsim.kpis import compute_kpis
-from hvacsim.scenario import Scenario, dump_scenario
+from hvacsim.kpis import bill_kpis, compute_kpis
+from hvacsim.report import REPORT, write_report
+from hvacsim.scenario import Scenario, dump_scenario, parse_duration
 from hvacsim.simulate import ClosedLoop, StepRecord
 
 log = logging.getLogger("hvacsim")
@@ -98,6 +99,7 @@ def run_scenario(
         saved, kept_rows = results.prepare_resume(out)
     else:
         out = results.prepare_out_dir(out, force)
+        (out / REPORT).unlink(missing_ok=True)  # hvacsim's own: an earlier run's report
     handler = _file_logger(out / results.LOG, append=resume)
     root = logging.getLogger("hvacsim")
     root.addHandler(handler)
@@ -108,6 +110,13 @@ def run_scenario(
             results.write_atomic(out / results.RESOLVED, dump_scenario(scenario))
         for warning in scenario_warnings(scenario):
             log.warning("%s", warning)
+        tariff = scenario.tariff
+        if tariff.demand_charge_per_kw > 0 and scenario.controller.kind != "nl-empc":
+            log.warning(
+                "controller.kind %s does not see the demand charge (only nl-empc plans for "
+                "it); kpis.json still bills it",
+                scenario.controller.kind,
+            )
         loop = ClosedLoop(scenario)
         th = loop.structure.thermal
         nodes, zones = list(th.node_names), list(th.zone_names)
@@ -141,6 +150,17 @@ def run_scenario(
         trace = results.read_trace(out / results.TRACE)
         kpis = compute_kpis(trace, loop.structure.dt_h, zones)
         kpis["currency"] = scenario.tariff.currency
+        bill = bill_kpis(
+            trace,
+            tariff.demand_charge_per_kw,
+            tariff.billing_period,
+            scenario.time.timezone,
+            parse_duration(tariff.demand_interval) / pd.Timedelta("1h"),
+            loop.structure.dt_h,
+        )
+        if tariff.demand_charge_per_kw == 0:
+            bill.pop("billing_periods")
+        kpis.update(bill)
         first = trace["objective"].iloc[0]
         kpis["first_solve_objective"] = None if pd.isna(first) else float(first)
         kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
@@ -161,6 +181,7 @@ def run_scenario(
             from hvacsim import plotting
 
             plotting.save_run_figures(out)
+        write_report(out)
         return RunResult(out, kpis)
     finally:
         root.removeHandler(handler)

@@ -200,6 +200,8 @@ class TimeConfig(_Model):
 
 # ----------------------------------------------------------------------- building
 class NodeConfig(_Model):
+    """A thermal node of the RC network."""
+
     capacitance_j_per_k: PosFloat = Field(description="heat capacity C_i [J/K]")
     solar_aperture_m2: NonNegFloat = Field(0.0, description="a_i: W absorbed per W/m2 [m2]")
     internal_gain_fraction: Fraction = Field(0.0, description="f_i: share of internal gains [-]")
@@ -207,6 +209,8 @@ class NodeConfig(_Model):
 
 
 class ZoneConfig(_Model):
+    """A room that receives supply air (a zone), and its air handler."""
+
     supply_air_temp_c: float = Field(description="supply air temperature T_s [°C]")
     flow_min_kg_s: NonNegFloat = Field(0.0, description="u_min [kg/s]")
     flow_max_kg_s: PosFloat = Field(description="u_max [kg/s]")
@@ -225,6 +229,8 @@ class ZoneConfig(_Model):
 
 
 class BuildingConfig(_Model):
+    """The building: RC network, zones and HVAC plant."""
+
     cp_air_j_per_kg_k: PosFloat = Field(1005.0, description="c_a, heat capacity of air [J/(kg K)]")
     cop: PosFloat = Field(3.5, description="chiller coefficient of performance [-]")
     return_ratio: Fraction = Field(0.0, description="d_p, share of return air in the mix [-]")
@@ -331,16 +337,33 @@ def _check_intervals(rows: list, what: str, n_fields: int) -> list[tuple[int, in
 
 
 class OccupancyConfig(_Model):
-    occupied: list[list[str]] = Field(description="occupied intervals of each day [HH:MM, HH:MM]")
+    """Occupancy (daily intervals or a CSV of occupied fractions), comfort bands and
+    internal gains."""
+
+    occupied: list[list[str]] | None = Field(
+        None, description="occupied intervals of each day [HH:MM, HH:MM] (or csv)"
+    )
+    csv: str | None = Field(
+        None,
+        description="CSV with columns time, occupied: the occupied fraction of each sample "
+        "(0/1 or in between; mean over the step) instead of daily intervals",
+    )
     comfort_occupied_c: list[float] = Field([21.0, 25.0], description="[T_min, T_max] [°C]")
     comfort_unoccupied_c: list[float] | None = Field(None, description="band or null: no limit")
-    internal_gain_w: dict[Literal["occupied", "unoccupied"], NonNegFloat] = Field(
-        description="internal heat gains Q_int [W]"
+    internal_gain_w: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
+        None,
+        description="internal heat gains Q_int when occupied and unoccupied [W] "
+        "(blended by the occupied fraction)",
+    )
+    internal_gain_csv: str | None = Field(
+        None, description="CSV with columns time, internal_gain_w [W] instead of internal_gain_w"
     )
 
     @field_validator("occupied")
     @classmethod
-    def _intervals(cls, v: list) -> list:
+    def _intervals(cls, v: list | None) -> list | None:
+        if v is None:
+            return v
         spans = sorted(_check_intervals(v, "occupied", 2))
         for (_a0, b0), (a1, _) in zip(spans, spans[1:], strict=False):
             if a1 < b0:
@@ -358,35 +381,101 @@ class OccupancyConfig(_Model):
 
     @field_validator("internal_gain_w")
     @classmethod
-    def _both(cls, v: dict) -> dict:
+    def _both(cls, v: dict | None) -> dict | None:
+        if v is None:
+            return v
         missing = {"occupied", "unoccupied"} - set(v)
         if missing:
             raise ValueError(f"missing {sorted(missing)}")
         return v
 
+    @model_validator(mode="after")
+    def _sources(self) -> OccupancyConfig:
+        if (self.occupied is None) == (self.csv is None):
+            raise ValueError("give exactly one of 'occupied' (daily intervals) or 'csv'")
+        if (self.internal_gain_w is None) == (self.internal_gain_csv is None):
+            raise ValueError("give exactly one of 'internal_gain_w' or 'internal_gain_csv'")
+        return self
+
 
 class WeatherConfig(_Model):
+    """Outdoor temperature and irradiance: built-in profile, CSV or EPW file (one)."""
+
     builtin: Literal["paper-summer-day"] | None = Field(
         None, description="built-in daily profile (repeats every day)"
     )
     csv: str | None = Field(
-        None, description="CSV with columns time, outdoor_temp_c, solar_w_m2 (time-zone-aware)"
+        None,
+        description="CSV with columns time, outdoor_temp_c [°C], solar_w_m2 (global horizontal "
+        "irradiance, W/m2) and optionally dni_w_m2, dhi_w_m2 [W/m2] and wind_speed_m_s [m/s]; "
+        "time-zone-aware times (docs/inputs.md)",
+    )
+    epw: str | None = Field(
+        None,
+        description="EnergyPlus weather file (EPW, hourly): dry-bulb temperature [°C], "
+        "GHI/DNI/DHI [W/m2] and wind speed [m/s], read with pvlib (docs/inputs.md)",
+    )
+    coerce_year: bool = Field(
+        False,
+        description="EPW only: replace the file's years by the run's start year (for "
+        "typical-year files, whose months come from different years)",
     )
 
     @model_validator(mode="after")
     def _one(self) -> WeatherConfig:
-        if (self.builtin is None) == (self.csv is None):
-            raise ValueError("give exactly one of 'builtin' or 'csv'")
+        given = [k for k in ("builtin", "csv", "epw") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("give exactly one of 'builtin', 'csv' or 'epw'")
+        if self.coerce_year and self.epw is None:
+            raise KeyedError("coerce_year", "coerce_year applies to an EPW file (weather.epw) only")
         return self
 
 
 class TariffConfig(_Model):
+    """Energy prices (TOU or a real-time CSV) and the demand charge."""
+
     currency: str = Field("USD", description="currency of the prices")
-    tou: list[list[Any]] = Field(description="[start, end, price per kWh] covering 00:00–24:00")
+    tou: list[list[Any]] | None = Field(
+        None, description="[start, end, price per kWh] covering 00:00–24:00 [currency/kWh]"
+    )
+    csv: str | None = Field(
+        None,
+        description="CSV with columns time, price_per_kwh [currency/kWh]: real-time energy "
+        "prices (mean over each step) instead of tou",
+    )
+    demand_charge_per_kw: NonNegFloat = Field(
+        0.0,
+        description="demand charge on the billing period's peak demand, the highest mean grid "
+        "power over a demand_interval [currency/kW]; 0: none",
+    )
+    demand_interval: str = Field(
+        "15min",
+        description="averaging interval of the metered demand; a whole number of them must "
+        "make up one step",
+    )
+    billing_period: Literal["run", "month"] = Field(
+        "run",
+        description="window of the demand charge: the simulated period (run) or each local "
+        "calendar month (month)",
+    )
+
+    @field_validator("demand_interval")
+    @classmethod
+    def _interval(cls, v: str) -> str:
+        parse_duration(v)
+        return v
+
+    @model_validator(mode="after")
+    def _one(self) -> TariffConfig:
+        if (self.tou is None) == (self.csv is None):
+            raise ValueError("give exactly one of 'tou' or 'csv'")
+        return self
 
     @field_validator("tou")
     @classmethod
-    def _tou(cls, v: list) -> list:
+    def _tou(cls, v: list | None) -> list | None:
+        if v is None:
+            return v
         spans = _check_intervals(v, "tou", 3)
         for i, row in enumerate(v):
             p = row[2]
@@ -409,6 +498,8 @@ class TariffConfig(_Model):
 
 
 class LoadsConfig(_Model):
+    """The inflexible electric load: by occupancy, or a CSV profile."""
+
     inflexible_kw: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
         None, description="inflexible electric load by occupancy [kW]"
     )
@@ -423,12 +514,102 @@ class LoadsConfig(_Model):
         return self
 
 
+class LocationConfig(_Model):
+    """A site on the globe."""
+
+    latitude: Annotated[float, Field(ge=-90, le=90)] = Field(
+        description="latitude, north positive [degrees]"
+    )
+    longitude: Annotated[float, Field(ge=-180, le=180)] = Field(
+        description="longitude, east positive [degrees]"
+    )
+    altitude_m: Annotated[float, Field(ge=-500, le=9000)] = Field(
+        0.0, description="altitude above sea level [m]"
+    )
+
+
+SAPM_MOUNTINGS = (
+    "open_rack_glass_glass",
+    "close_mount_glass_glass",
+    "open_rack_glass_polymer",
+    "insulated_back_glass_polymer",
+)
+
+
 class PVConfig(_Model):
-    rated_kw: NonNegFloat = Field(description="P_pv,rated at 1000 W/m2 [kW]")
+    """PV generation: the paper's α·P_rated (model paper), pvlib's PVWatts chain from
+    the irradiance components (model pvwatts) or a measured profile (csv)."""
+
+    rated_kw: NonNegFloat = Field(
+        description="P_pv,rated: DC nameplate power at 1000 W/m2 and 25 °C cells [kW]"
+    )
     csv: str | None = Field(
         None, description="CSV with columns time, pv_kw: a PV power profile used instead of α"
     )
+    model: Literal["paper", "pvwatts"] = Field(
+        "paper",
+        description="paper: P_pv = GHI/1000 W/m2 · rated_kw; pvwatts: pvlib's solar position, "
+        "transposition to the array plane, cell temperature, PVWatts DC, losses and inverter",
+    )
+    tilt_deg: Annotated[float, Field(ge=0, le=90)] | None = Field(
+        None, description="pvwatts: array tilt from horizontal [degrees]"
+    )
+    azimuth_deg: Annotated[float, Field(ge=0, lt=360)] | None = Field(
+        None,
+        description="pvwatts: array azimuth, clockwise from north (180 = south) [degrees]",
+    )
+    location: LocationConfig | None = Field(
+        None, description="pvwatts: site of the array; null: the EPW file's LOCATION"
+    )
+    losses_percent: Annotated[float, Field(ge=0, lt=100)] = Field(
+        14.08,
+        description="pvwatts: DC system losses (soiling, wiring, mismatch, …; pvlib's "
+        "pvwatts_losses() default is 14.08) [%]",
+    )
+    temp_coefficient_per_k: Annotated[float, Field(ge=-0.02, le=0)] = Field(
+        -0.0037, description="pvwatts: gamma_pdc, relative DC power change per K [1/K]"
+    )
+    dc_ac_ratio: Annotated[float, Field(gt=0, le=3)] = Field(
+        1.2, description="pvwatts: DC nameplate over inverter AC rating [-]"
+    )
+    inverter_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
+        0.96, description="pvwatts: nominal inverter efficiency [-]"
+    )
+    albedo: Fraction = Field(0.2, description="pvwatts: ground reflectance [-]")
+    sky_model: Literal["isotropic", "haydavies", "perez"] = Field(
+        "haydavies", description="pvwatts: sky-diffuse transposition model of pvlib"
+    )
+    mounting: Literal[SAPM_MOUNTINGS] = Field(  # type: ignore[valid-type]
+        "open_rack_glass_polymer",
+        description="pvwatts: SAPM cell-temperature parameters of pvlib",
+    )
+    wind_speed_m_s: NonNegFloat = Field(
+        1.0,
+        description="pvwatts: wind speed for the cell temperature when the weather has none "
+        "(built-in, CSV without wind_speed_m_s) [m/s]",
+    )
 
+    @model_validator(mode="after")
+    def _model_keys(self) -> PVConfig:
+        if self.model == "paper":
+            bad = set(PV_PVWATTS_ONLY) & self.model_fields_set
+            if bad:
+                raise KeyedError(
+                    sorted(bad)[0],
+                    f"{sorted(bad)} apply to pv.model 'pvwatts' only (pv.model is 'paper')",
+                )
+        else:
+            if self.csv is not None:
+                raise KeyedError(
+                    "csv", "a PV profile from csv replaces the model; give model 'paper' with csv"
+                )
+            for key in ("tilt_deg", "azimuth_deg"):
+                if getattr(self, key) is None:
+                    raise KeyedError(key, f"pv.model 'pvwatts' needs {key}")
+        return self
+
+
+PV_PVWATTS_ONLY = tuple(k for k in PVConfig.model_fields if k not in ("rated_kw", "csv", "model"))
 
 # parameters that a battery model does not use
 _BATTERY_ONLY_FOR = {
@@ -438,6 +619,8 @@ _BATTERY_ONLY_FOR = {
 
 
 class BatteryConfig(_Model):
+    """The battery (model paper or split; docs/model.md)."""
+
     model: Literal["paper", "split"] = Field("paper", description="battery model")
     capacity_kwh: PosFloat = Field(description="Q_bat [kWh]")
     soc_initial: Fraction = Field(description="SOC at the start [-]")
@@ -479,6 +662,8 @@ class BatteryConfig(_Model):
 
 
 class ForecastErrorConfig(_Model):
+    """Gaussian forecast error: truth = forecast + N(0, std²), seeded."""
+
     seed: int = Field(0, description="seed of the forecast-error generator")
     std: dict[
         Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"], NonNegFloat
@@ -626,6 +811,40 @@ class Scenario(_Model):
         return self
 
     @model_validator(mode="after")
+    def _data_sources(self) -> Scenario:
+        pv = self.pv
+        if (
+            pv is not None
+            and pv.model == "pvwatts"
+            and pv.location is None
+            and self.weather.epw is None
+        ):
+            raise KeyedError(
+                "pv.location",
+                "pv.model 'pvwatts' needs pv.location {latitude, longitude, altitude_m} "
+                "(only an EPW weather file carries a location of its own)",
+            )
+        t = self.tariff
+        if t.demand_charge_per_kw > 0:
+            interval, step = parse_duration(t.demand_interval), self.time.step_td
+            if step % interval != pd.Timedelta(0):
+                raise KeyedError(
+                    "tariff.demand_interval",
+                    f"tariff.demand_interval ({t.demand_interval}) must divide time.step "
+                    f"({self.time.step}): with steps shorter than the demand interval the "
+                    "interval's mean power is not modelled; set demand_interval to the step",
+                )
+        if self.controller.kind == "thermostat":
+            for key, value in (("occupancy.csv", self.occupancy.csv), ("tariff.csv", t.csv)):
+                if value is not None:
+                    raise KeyedError(
+                        key,
+                        f"controller.kind 'thermostat' reads daily schedules; {key} is not "
+                        "supported by it (use nl-empc or linear-mpc)",
+                    )
+        return self
+
+    @model_validator(mode="after")
     def _margin(self) -> Scenario:
         m = self.controller.comfort_margin_k
         for key in ("comfort_occupied_c", "comfort_unoccupied_c"):
@@ -648,6 +867,9 @@ class Scenario(_Model):
         if self.battery is not None:  # leave out the other battery model's parameters
             for key in _BATTERY_ONLY_FOR[self.battery.model]:
                 data["battery"].pop(key)
+        if self.pv is not None and self.pv.model == "paper":  # nor pvwatts' parameters
+            for key in PV_PVWATTS_ONLY:
+                data["pv"].pop(key)
         return data
 
 
@@ -805,10 +1027,18 @@ def read_yaml(path: str | Path) -> tuple[Any, str]:
 
 def _resolve_paths(data: dict, base: Path) -> None:
     """Make CSV paths absolute, relative to the scenario file's folder."""
-    for section in ("weather", "loads", "pv"):
+    keys = {
+        "weather": ("csv", "epw"),
+        "loads": ("csv",),
+        "pv": ("csv",),
+        "tariff": ("csv",),
+        "occupancy": ("csv", "internal_gain_csv"),
+    }
+    for section, names in keys.items():
         sec = data.get(section)
-        if isinstance(sec, dict) and isinstance(sec.get("csv"), str):
-            sec["csv"] = str((base / sec["csv"]).resolve())
+        for name in names:
+            if isinstance(sec, dict) and isinstance(sec.get(name), str):
+                sec[name] = str((base / sec[name]).resolve())
 
 
 def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
@@ -827,6 +1057,23 @@ def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
             raise ScenarioError(exc.message, file=str(path), key=exc.key) from None
     _resolve_paths(data, Path(path).resolve().parent)
     return validate_data(data, file=str(path), text=text)
+
+
+def scenario_json_schema() -> dict[str, Any]:
+    """The JSON Schema of a scenario file (pydantic's, validation mode).
+
+    Units are in the descriptions and in the key names; times are strings ('15min',
+    '2026-07-15 00:00'). Besides what the schema says, cross-key rules apply
+    (docs/inputs.md): exactly one source per profile, band inside the margin, …
+    """
+    schema = Scenario.model_json_schema(mode="validation")
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema"
+    schema["title"] = "hvacsim scenario"
+    schema["description"] = (
+        "An hvacsim scenario file (YAML). Every key carries its unit in its name or "
+        "description; unknown keys are errors. Validate a file with `hvacsim validate`."
+    )
+    return schema
 
 
 def dump_scenario(scenario: Scenario) -> str:

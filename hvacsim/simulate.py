@@ -64,6 +64,7 @@ def structure_of(scenario: Scenario) -> Structure:
             decay_per_step=bat.decay_per_step,
         ),
         comfort_penalty_per_kh=scenario.controller.comfort_penalty_per_kh,
+        demand_charge_per_kw=scenario.tariff.demand_charge_per_kw,
     )
 
 
@@ -103,6 +104,9 @@ class ClosedLoop:
         self.n_steps = scenario.time.n_steps
         self.first_plan: Plan | None = None
         self.first_data: StepData | None = None
+        # the metered grid power of every step so far [kW] (the demand charge's peak)
+        self.grid_kw: list[float] = []
+        self.billing_period = billing_periods(self.profiles.index, scenario.tariff.billing_period)
 
     def window(self) -> int:
         if self.scenario.controller.horizon_mode == "shrinking":
@@ -120,6 +124,12 @@ class ClosedLoop:
         margin = self.scenario.controller.comfort_margin_k
         if np.isnan(dist).any() or fc[["load_kw", "pv_kw"]].isna().any().any():
             raise RuntimeError(f"profiles do not cover the window of step {k}")
+        if np.isnan(p.price_per_kwh[sl]).any():
+            raise RuntimeError(f"prices do not cover the window of step {k}")
+        period = self.billing_period
+        same = period[k : k + w] == period[k]
+        billed = (same & (np.arange(k, k + w) < self.n_steps)).astype(float)
+        metered = [g for j, g in enumerate(self.grid_kw[:k]) if period[j] == period[k]]
         return StepData(
             x0=self.state.temps_c.copy(),
             soc0=self.state.soc,
@@ -129,6 +139,8 @@ class ClosedLoop:
             pv_kw=fc["pv_kw"].to_numpy(float),
             temp_min_c=np.tile(p.temp_min_c[band][:, None] + margin, (1, m)),
             temp_max_c=np.tile(p.temp_max_c[band][:, None] - margin, (1, m)),
+            peak_so_far_kw=max(metered, default=0.0),
+            demand_billed=billed,
         )
 
     def advance(self) -> StepRecord:
@@ -161,12 +173,14 @@ class ClosedLoop:
             comfort_violation_k=viol,
         )
         self.state = nxt
+        self.grid_kw.append(float(meter.grid_power_kw))
         self.k += 1
         return rec
 
     def checkpoint(self) -> dict[str, np.ndarray]:
         """Everything the loop needs to continue from the current step, as arrays."""
         out = {"k": np.asarray(self.k), "temps_c": self.state.temps_c.copy()}
+        out["grid_kw"] = np.asarray(self.grid_kw, dtype=float)
         if self.state.soc is not None:
             out["soc"] = np.asarray(self.state.soc)
         save = getattr(self.controller, "checkpoint", None)
@@ -179,6 +193,16 @@ class ClosedLoop:
         self.k = int(saved["k"])
         soc = float(saved["soc"]) if "soc" in saved else None
         self.state = PlantState(np.array(saved["temps_c"], dtype=float), soc)
+        if "grid_kw" in saved:
+            self.grid_kw = [float(g) for g in np.atleast_1d(saved["grid_kw"])]
+        elif self.structure.demand_charge_per_kw > 0 and self.k > 0:
+            raise ValueError("the checkpoint lacks the metered grid powers the demand charge needs")
+        else:  # a checkpoint written before they were kept; nothing depends on them
+            self.grid_kw = [0.0] * self.k
+        if len(self.grid_kw) != self.k:
+            raise ValueError(
+                f"the checkpoint holds {len(self.grid_kw)} grid powers for step {self.k}"
+            )
         ctl = {
             k.removeprefix("controller."): v
             for k, v in saved.items()
@@ -200,3 +224,13 @@ class ClosedLoop:
 
 
 _DIST_FIELDS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "pv_kw")
+
+
+def billing_periods(index, billing_period: str) -> np.ndarray:
+    """Billing window of each step: 0 for the whole run ("run"), or year·12 + month of
+    the step's local start time ("month")."""
+    if billing_period == "run":
+        return np.zeros(len(index), dtype=int)
+    if billing_period == "month":
+        return (index.year * 12 + index.month - 1).to_numpy(dtype=int)
+    raise ValueError(f"unknown billing period {billing_period!r}")

@@ -6,7 +6,11 @@ model "paper", ``pch``/``pdis`` for "split"), SOC soc[j], curtailed PV, purchase
 grid power, comfort slack s[j, z] ≥ 0. The dynamics keep the bilinear term
 u∘(T_s − y) and the cubic fan power: the program is solved as an NLP.
 
-Objective: Σ_k price_k · P_T,k · τ_h + penalty · τ_h · Σ_{j ≥ 1, z} s[j, z].
+Objective: Σ_k price_k · P_T,k · τ_h + penalty · τ_h · Σ_{j ≥ 1, z} s[j, z]
+(+ with a demand charge c_D: c_D · (peak − peak_so_far), where the variable peak is
+≥ every billed P_T,k of the window and ≥ peak_so_far, the highest grid power already
+metered in the billing window, a datum of each step: what was reached before is
+not paid for again).
 """
 
 from __future__ import annotations
@@ -166,7 +170,26 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     def comfort_cost(b):
         return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
 
-    mdl.objective = pyo.Objective(expr=mdl.energy_cost + mdl.comfort_cost, sense=pyo.minimize)
+    total = mdl.energy_cost + mdl.comfort_cost
+    if st.demand_charge_per_kw > 0:
+        _data(mdl, "peak0")  # peak already metered in the billing window [kW]
+        _data(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
+        mdl.peak = pyo.Var(bounds=(0.0, None), initialize=0.0)
+
+        @mdl.Constraint(mdl.K)
+        def demand_peak(b, k):
+            return b.peak >= b.billed[k] * b.pgrid[k]
+
+        @mdl.Constraint()
+        def demand_floor(b):
+            return b.peak >= b.peak0
+
+        @mdl.Expression()
+        def demand_cost(b):
+            return st.demand_charge_per_kw * (b.peak - b.peak0)
+
+        total = total + mdl.demand_cost
+    mdl.objective = pyo.Objective(expr=total, sense=pyo.minimize)
     # components indexed by the time step first (for shifting a solution forward)
     mdl.time_first_index = {
         "x",
@@ -193,6 +216,8 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
         "curtail_limit",
         "comfort_low",
         "comfort_high",
+        "billed",
+        "demand_peak",
     }
     return mdl
 
@@ -220,6 +245,13 @@ def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
         if data.soc0 is None:
             raise ValueError("the model has a battery but the step data no SOC")
         _put(mdl.soc0, data.soc0)
+    if st.demand_charge_per_kw > 0:
+        billed = np.ones(W) if data.demand_billed is None else np.asarray(data.demand_billed)
+        if billed.shape != (W,):
+            raise ValueError(f"demand_billed has shape {billed.shape}, the model ({W},)")
+        _put(mdl.peak0, data.peak_so_far_kw)
+        for k in range(W):
+            _put(mdl.billed[k], billed[k])
 
 
 def _data(mdl: pyo.ConcreteModel, name: str, *index) -> None:
@@ -284,6 +316,9 @@ def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Pla
         mdl.pgrid[k] = (
             max(0.0, float(grid[k])) if grid is not None else max(0.0, pyo.value(_net(mdl, k)))
         )
+    if st.demand_charge_per_kw > 0:
+        billed = [pyo.value(mdl.billed[k]) * pyo.value(mdl.pgrid[k]) for k in range(W)]
+        mdl.peak = max([float(data.peak_so_far_kw), *billed])
 
 
 def _net(mdl: pyo.ConcreteModel, k: int):

@@ -42,6 +42,8 @@ class Structure:
     hvac_power_max_kw: float
     battery: BatteryParams | None
     comfort_penalty_per_kh: float
+    # demand charge on the billing window's peak grid power [currency/kW]; 0: none
+    demand_charge_per_kw: float = 0.0
 
     @property
     def dt_h(self) -> float:
@@ -69,6 +71,11 @@ class StepData:
     pv_kw: np.ndarray  # W
     temp_min_c: np.ndarray  # W × zones
     temp_max_c: np.ndarray  # W × zones
+    # demand charge (Structure.demand_charge_per_kw > 0): the highest grid power already
+    # metered in the current billing window [kW], and 1 where step t+k of the window is
+    # billed in that window (None: every step is)
+    peak_so_far_kw: float = 0.0
+    demand_billed: np.ndarray | None = None  # W
 
     @property
     def horizon_steps(self) -> int:

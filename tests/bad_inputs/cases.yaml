@@ -142,7 +142,7 @@
   fragment: 'not a whole number of steps'
   key: 'controller.horizon'
 - file: weather-two-sources.yaml
-  fragment: "exactly one of 'builtin' or 'csv'"
+  fragment: "exactly one of 'builtin', 'csv' or 'epw'"
   key: 'weather'
 - file: weather-unknown-builtin.yaml
   fragment: 'paper-summer-day'
@@ -204,3 +204,63 @@
 - file: binary-file.yaml
   fragment: 'binary data'
   key: null
+- file: occupancy-two-sources.yaml
+  fragment: "exactly one of 'occupied' (daily intervals) or 'csv'"
+  key: 'occupancy'
+- file: occupancy-csv-fraction-above-one.yaml
+  fragment: 'must be 0/1 or a fraction in [0, 1]'
+  key: 'occupancy.csv'
+- file: occupancy-csv-missing-column.yaml
+  fragment: "missing column(s) ['occupied']"
+  key: 'occupancy.csv'
+- file: internal-gain-two-sources.yaml
+  fragment: "exactly one of 'internal_gain_w' or 'internal_gain_csv'"
+  key: 'occupancy'
+- file: internal-gain-csv-negative.yaml
+  fragment: 'internal_gain_w must not be negative'
+  key: 'occupancy.internal_gain_csv'
+- file: tariff-two-sources.yaml
+  fragment: "exactly one of 'tou' or 'csv'"
+  key: 'tariff'
+- file: tariff-csv-gap.yaml
+  fragment: 'uneven spacing'
+  key: 'tariff.csv'
+- file: demand-charge-negative.yaml
+  fragment: 'greater than or equal to 0'
+  key: 'tariff.demand_charge_per_kw'
+- file: demand-interval-longer-than-step.yaml
+  fragment: 'must divide time.step'
+  key: 'tariff.demand_interval'
+- file: billing-period-unknown.yaml
+  fragment: "'run' or 'month'"
+  key: 'tariff.billing_period'
+- file: pv-latitude-out-of-range.yaml
+  fragment: 'less than or equal to 90'
+  key: 'pv.location.latitude'
+- file: pv-pvwatts-without-tilt.yaml
+  fragment: "pv.model 'pvwatts' needs tilt_deg"
+  key: 'pv.tilt_deg'
+- file: pv-pvwatts-without-location.yaml
+  fragment: 'needs pv.location'
+  key: 'pv.location'
+- file: pv-paper-with-pvwatts-key.yaml
+  fragment: "apply to pv.model 'pvwatts' only"
+  key: 'pv.azimuth_deg'
+- file: pv-unknown-model.yaml
+  fragment: "'paper' or 'pvwatts'"
+  key: 'pv.model'
+- file: weather-csv-dni-without-dhi.yaml
+  fragment: 'give both dni_w_m2 and dhi_w_m2'
+  key: 'weather.csv'
+- file: weather-coerce-year-without-epw.yaml
+  fragment: 'applies to an EPW file'
+  key: 'weather.coerce_year'
+- file: weather-builtin-and-epw.yaml
+  fragment: "exactly one of 'builtin', 'csv' or 'epw'"
+  key: 'weather'
+- file: thermostat-with-tariff-csv.yaml
+  fragment: 'is not supported by it'
+  key: 'tariff.csv'
+- file: loads-csv-negative.yaml
+  fragment: 'load_kw must not be negative'
+  key: 'loads.csv'

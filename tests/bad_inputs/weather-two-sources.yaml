@@ -1,4 +1,4 @@
-# Bad input: weather two sources; expected error: "exactly one of 'builtin' or 'csv'"
+# Bad input: weather two sources; expected error: "exactly one of 'builtin', 'csv' or 'epw'"
 # Smoke test: the paper building (pattern 2, battery + PV) for 3 hours with a 3-hour window.
 # One 7-node zone (four walls, floor, ceiling, room), 15-minute steps, 24-hour window.
 # RC values are assumptions (the source paper does not publish them): see scenarios/README.md.

@@ -1,0 +1,298 @@
+"""report.html: one self-contained page per run (scenario summary, KPI table, figures).
+
+The page has no external resources: the styles are inline and the figures are the
+run's PNG files embedded as base64 data URIs, so the file can be mailed or archived
+alone. It is written from the run folder's own files (scenario.resolved.yaml,
+kpis.json, fig_*.png), atomically, by :func:`write_report`; ``hvacsim report DIR``
+rewrites it.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import json
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+REPORT = "report.html"
+FIGURES = (
+    ("fig_temperature.png", "Zone temperatures, comfort band and first plan"),
+    ("fig_hvac.png", "HVAC power and supply-air flow"),
+    ("fig_power.png", "Grid purchase, PV, battery and price"),
+)
+
+# KPI name -> (label, unit); "{cur}" is the run's currency
+KPI_ROWS: tuple[tuple[str, str, str], ...] = (
+    ("total_bill", "total bill (energy + demand)", "{cur}"),
+    ("energy_cost", "energy cost", "{cur}"),
+    ("demand_cost", "demand cost", "{cur}"),
+    ("demand_charge_per_kw", "demand charge", "{cur}/kW"),
+    ("total_cost", "total_cost (energy cost, as before demand charges)", "{cur}"),
+    ("energy_purchased_kwh", "energy purchased", "kWh"),
+    ("peak_grid_power_kw", "peak grid power", "kW"),
+    ("hvac_energy_kwh", "HVAC energy", "kWh"),
+    ("load_energy_kwh", "inflexible load energy", "kWh"),
+    ("pv_energy_used_kwh", "PV energy used", "kWh"),
+    ("pv_curtailed_kwh", "PV curtailed", "kWh"),
+    ("battery_charged_kwh", "battery charged", "kWh"),
+    ("battery_discharged_kwh", "battery discharged", "kWh"),
+    ("thermal_discomfort_kh", "thermal discomfort", "K·h"),
+    ("max_comfort_violation_k", "largest comfort violation", "K"),
+    ("solver_failures", "solver failures (fallback steps)", "steps"),
+    ("solver_acceptable", "solves ended at Ipopt's acceptable level", "steps"),
+    ("steps", "steps", ""),
+    ("first_solve_objective", "first solve's objective", "{cur}"),
+)
+
+STYLE = """
+body { font-family: sans-serif; margin: 2em auto; max-width: 1100px; color: #1a1a1a;
+       background: #ffffff; line-height: 1.4; }
+h1 { font-size: 1.6em; margin-bottom: 0.2em; }
+h2 { font-size: 1.25em; border-bottom: 2px solid #3b6ea5; padding-bottom: 0.2em;
+     margin-top: 1.6em; color: #23456b; }
+p.description { color: #444; margin-top: 0; }
+table { border-collapse: collapse; margin: 0.6em 0; min-width: 50%; }
+th, td { border: 1px solid #c8d3df; padding: 0.25em 0.7em; text-align: left; }
+th { background: #e8eef5; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+tr:nth-child(even) td { background: #f6f8fb; }
+figure { margin: 1.2em 0; }
+figure img { max-width: 100%; border: 1px solid #d0d7de; }
+figcaption { color: #555; font-size: 0.9em; }
+.note { color: #666; font-size: 0.9em; }
+"""
+
+
+def _fmt(value: Any) -> str:
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        if math.isnan(value):
+            return "–"
+        return f"{value:.4f}" if abs(value) < 1e5 else f"{value:.4g}"
+    return str(value)
+
+
+def _table(rows: list[tuple[str, str]], header: tuple[str, str] | None = None) -> str:
+    out = ["<table>"]
+    if header:
+        out.append(f"<tr><th>{html.escape(header[0])}</th><th>{html.escape(header[1])}</th></tr>")
+    for k, v in rows:
+        out.append(f"<tr><th>{html.escape(k)}</th><td>{html.escape(v)}</td></tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def _source(section: dict | None, keys: tuple[str, ...]) -> str:
+    section = section or {}
+    for k in keys:
+        if section.get(k) not in (None, "", False):
+            value = section[k]
+            return f"{k}: {Path(value).name if k in ('csv', 'epw') else value}"
+    return "–"
+
+
+def scenario_summary(cfg: dict[str, Any]) -> list[tuple[str, str]]:
+    """Rows (what, value) that summarise a resolved scenario."""
+    t = cfg.get("time") or {}
+    b = cfg.get("building") or {}
+    occ = cfg.get("occupancy") or {}
+    tariff = cfg.get("tariff") or {}
+    pv = cfg.get("pv")
+    bat = cfg.get("battery")
+    ctl = cfg.get("controller") or {}
+    rows = [
+        (
+            "period",
+            f"{t.get('start')} ({t.get('timezone')}), {t.get('duration')} "
+            f"in steps of {t.get('step')}",
+        ),
+        (
+            "controller",
+            f"{ctl.get('kind')}, window {ctl.get('horizon')} "
+            f"({ctl.get('horizon_mode')}), forecast {ctl.get('forecast')}",
+        ),
+        (
+            "building",
+            f"{len(b.get('nodes') or {})} nodes, zones: "
+            f"{', '.join(b.get('zones') or {})}; COP {b.get('cop')}, "
+            f"P_H,max {b.get('hvac_power_max_kw')} kW",
+        ),
+        ("weather", _source(cfg.get("weather"), ("builtin", "epw", "csv"))),
+        (
+            "occupancy",
+            _source(occ, ("csv",))
+            if occ.get("csv")
+            else "; ".join(f"{a}–{e}" for a, e in occ.get("occupied") or []),
+        ),
+        ("comfort band (occupied)", f"{occ.get('comfort_occupied_c')} °C"),
+    ]
+    if tariff.get("csv"):
+        rows.append(("energy price", _source(tariff, ("csv",))))
+    else:
+        tou = tariff.get("tou") or []
+        rows.append(
+            (
+                "energy price (TOU)",
+                ", ".join(f"{a}–{e} {p} {tariff.get('currency', '')}/kWh" for a, e, p in tou),
+            )
+        )
+    charge = float(tariff.get("demand_charge_per_kw") or 0.0)
+    rows.append(
+        (
+            "demand charge",
+            "none"
+            if charge == 0
+            else f"{charge} {tariff.get('currency', '')}/kW on the peak "
+            f"{tariff.get('demand_interval')} mean grid power per "
+            f"{tariff.get('billing_period')}",
+        )
+    )
+    if pv is None:
+        rows.append(("PV", "none"))
+    elif pv.get("csv"):
+        rows.append(("PV", f"{pv.get('rated_kw')} kW, profile {Path(pv['csv']).name}"))
+    elif pv.get("model") == "pvwatts":
+        loc = pv.get("location") or {}
+        where = (
+            f"{loc.get('latitude')}°, {loc.get('longitude')}°" if loc else "the EPW file's location"
+        )
+        rows.append(
+            (
+                "PV",
+                f"{pv.get('rated_kw')} kW DC, pvwatts, tilt {pv.get('tilt_deg')}°, "
+                f"azimuth {pv.get('azimuth_deg')}°, losses "
+                f"{pv.get('losses_percent')} %, at {where}",
+            )
+        )
+    else:
+        rows.append(("PV", f"{pv.get('rated_kw')} kW, paper model (GHI/1000 · rated)"))
+    if bat is None:
+        rows.append(("battery", "none"))
+    else:
+        rows.append(
+            (
+                "battery",
+                f"{bat.get('capacity_kwh')} kWh ({bat.get('model')}), "
+                f"±{bat.get('charge_max_kw')}/{bat.get('discharge_max_kw')} kW, "
+                f"SOC {bat.get('soc_min')}–{bat.get('soc_max')}, "
+                f"from {bat.get('soc_initial')}",
+            )
+        )
+    return rows
+
+
+def kpi_rows(kpis: dict[str, Any]) -> list[tuple[str, str, str, str]]:
+    """Rows (key, label, value, unit) of the KPI table."""
+    cur = str(kpis.get("currency") or "")
+    rows = []
+    for key, label, unit in KPI_ROWS:
+        if key in kpis:
+            rows.append((key, label, _fmt(kpis[key]), unit.format(cur=cur)))
+    for key, unit in (("solve_time_s", "s"), ("ipopt_time_s", "s")):
+        stats = kpis.get(key)
+        if isinstance(stats, dict):
+            for stat in ("median", "p95", "max", "total"):
+                if stat in stats:
+                    rows.append((f"{key}.{stat}", f"{key} {stat}", _fmt(stats[stat]), unit))
+    return rows
+
+
+def render_report(run_dir: Path | str) -> str:
+    """The HTML text of a run's report."""
+    run_dir = Path(run_dir)
+    resolved = run_dir / "scenario.resolved.yaml"
+    cfg = yaml.safe_load(resolved.read_text(encoding="utf-8")) if resolved.exists() else {}
+    cfg = cfg or {}
+    kpis_path = run_dir / "kpis.json"
+    kpis = json.loads(kpis_path.read_text(encoding="utf-8")) if kpis_path.exists() else {}
+    name = str(cfg.get("name") or run_dir.name)
+    parts = [
+        "<!DOCTYPE html>",
+        '<html lang="en"><head><meta charset="utf-8">',
+        f"<title>hvacsim report: {html.escape(name)}</title>",
+        f"<style>{STYLE}</style></head><body>",
+        f"<h1>hvacsim run: {html.escape(name)}</h1>",
+    ]
+    if cfg.get("description"):
+        parts.append(f'<p class="description">{html.escape(str(cfg["description"]))}</p>')
+    parts.append("<h2>Scenario</h2>")
+    parts.append(_table([(k, v) for k, v in scenario_summary(cfg)]))
+    parts.append("<h2>Key performance indicators</h2>")
+    if kpis:
+        parts.append(
+            '<table id="kpis"><tr><th>KPI</th><th>value</th><th>unit</th>'
+            "<th>kpis.json key</th></tr>"
+        )
+        for key, label, value, unit in kpi_rows(kpis):
+            parts.append(
+                f'<tr><th>{html.escape(label)}</th><td class="num">{html.escape(value)}</td>'
+                f"<td>{html.escape(unit)}</td><td><code>{html.escape(key)}</code></td></tr>"
+            )
+        parts.append("</table>")
+        periods = kpis.get("billing_periods")
+        if periods:
+            parts.append(
+                "<h3>Billing periods</h3><table><tr><th>period</th>"
+                "<th>peak demand [kW]</th><th>demand cost</th></tr>"
+            )
+            for per in periods:
+                parts.append(
+                    f"<tr><th>{html.escape(str(per['period']))}</th>"
+                    f'<td class="num">{_fmt(per["peak_demand_kw"])}</td>'
+                    f'<td class="num">{_fmt(per["demand_cost"])}</td></tr>'
+                )
+            parts.append("</table>")
+    else:
+        parts.append('<p class="note">No kpis.json: the run did not finish.</p>')
+    parts.append("<h2>Figures</h2>")
+    shown = 0
+    for file, caption in FIGURES:
+        png = run_dir / file
+        if not png.exists():
+            continue
+        data = base64.b64encode(png.read_bytes()).decode("ascii")
+        parts.append(
+            f'<figure><img alt="{html.escape(caption)}" src="data:image/png;base64,{data}">'
+            f"<figcaption>{html.escape(caption)} ({html.escape(file)})</figcaption></figure>"
+        )
+        shown += 1
+    if not shown:
+        parts.append(
+            '<p class="note">No figures (the run was made with --no-plots; '
+            "<code>hvacsim plot DIR</code> draws them, <code>hvacsim report DIR"
+            "</code> then rewrites this page).</p>"
+        )
+    parts.append(
+        '<p class="note">Written by hvacsim from the run folder\'s '
+        "scenario.resolved.yaml, kpis.json and figures; trace.csv holds every "
+        "step (docs/glossary.md).</p>"
+    )
+    parts.append("</body></html>")
+    return "\n".join(parts) + "\n"
+
+
+def write_report(run_dir: Path | str) -> Path:
+    """Write ``report.html`` into the run folder (temporary file + rename)."""
+    run_dir = Path(run_dir)
+    text = render_report(run_dir)
+    path = run_dir / REPORT
+    fd, tmp = tempfile.mkstemp(dir=run_dir, prefix=f".{REPORT}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
