@@ -79,28 +79,13 @@ def _format_time(ax: Axes, tz: str) -> None:
     ax.grid(True, alpha=0.3)
 
 
-def temperature_figure(
-    trace: pd.DataFrame, plan: pd.DataFrame | None = None, tz: str = "UTC"
-) -> Figure:
-    """Room temperature of each zone [°C]: closed loop (solid) vs the first solve's plan
-    (dashed), comfort band shaded, outdoor temperature [°C] as a thin grey line."""
-    fig, (ax,) = _new_figure()
-    t = _times(trace, tz)
-    lo, hi = trace["temp_min_c"].astype(float), trace["temp_max_c"].astype(float)
-    shown = [trace["outdoor_temp_c"], lo, hi]
-    for i, z in enumerate(zone_names(trace)):
-        col = f"temp_{z}_c"
-        ax.plot(t, trace[col], color=f"C{i}", lw=1.8, label=f"{z} (closed loop)")
-        shown.append(trace[col])
-        if plan is not None and col in plan:
-            ax.plot(_times(plan, tz), plan[col], f"C{i}--", lw=1.2, label=f"{z} (first plan)")
-            shown.append(plan[col])
-    ax.plot(t, trace["outdoor_temp_c"], color="grey", lw=0.8, label="outdoor")
-    values = pd.concat(shown).astype(float).dropna()
+def _comfort_band(ax, t, lo: pd.Series, hi: pd.Series, shown: list[pd.Series]) -> None:
+    """Shade the comfort band [°C] and fit the y-range to it and the ``shown`` series; a
+    one-sided limit is shaded to the edge of the axes."""
+    values = pd.concat([*shown, lo, hi]).astype(float).dropna()
     ymin, ymax = (values.min(), values.max()) if len(values) else (15.0, 30.0)
     pad = max(0.5, 0.05 * (ymax - ymin))
     ymin, ymax = ymin - pad, ymax + pad
-    # A one-sided limit is shaded to the edge of the axes.
     _step_fill(
         ax,
         t,
@@ -112,6 +97,26 @@ def temperature_figure(
         label="comfort band",
     )
     ax.set_ylim(ymin, ymax)
+
+
+def temperature_figure(
+    trace: pd.DataFrame, plan: pd.DataFrame | None = None, tz: str = "UTC"
+) -> Figure:
+    """Room temperature of each zone [°C]: closed loop (solid) vs the first solve's plan
+    (dashed), comfort band shaded, outdoor temperature [°C] as a thin grey line."""
+    fig, (ax,) = _new_figure()
+    t = _times(trace, tz)
+    lo, hi = trace["temp_min_c"].astype(float), trace["temp_max_c"].astype(float)
+    shown = [trace["outdoor_temp_c"]]
+    for i, z in enumerate(zone_names(trace)):
+        col = f"temp_{z}_c"
+        ax.plot(t, trace[col], color=f"C{i}", lw=1.8, label=f"{z} (closed loop)")
+        shown.append(trace[col])
+        if plan is not None and col in plan:
+            ax.plot(_times(plan, tz), plan[col], f"C{i}--", lw=1.2, label=f"{z} (first plan)")
+            shown.append(plan[col])
+    ax.plot(t, trace["outdoor_temp_c"], color="grey", lw=0.8, label="outdoor")
+    _comfort_band(ax, t, lo, hi, shown)
     ax.set_ylabel("temperature [°C]")
     ax.set_title("Zone temperatures: closed loop vs first open-loop plan")
     ax.legend(loc="best", fontsize="small", ncols=2)
@@ -268,21 +273,7 @@ def comparison_figure(
             shown.append(col)
         _steps(ax_p, t, tr["grid_power_kw"], color=f"C{i}", lw=1.3, label=name)
     lo, hi = first["temp_min_c"].astype(float), first["temp_max_c"].astype(float)
-    values = pd.concat([*shown, lo, hi]).dropna()
-    ymin, ymax = (values.min(), values.max()) if len(values) else (15.0, 30.0)
-    pad = max(0.5, 0.05 * (ymax - ymin))
-    ymin, ymax = ymin - pad, ymax + pad
-    _step_fill(
-        ax_t,
-        t0,
-        lo.fillna(ymin - 1),
-        hi.fillna(ymax + 1),
-        lo.notna() | hi.notna(),
-        color="tab:blue",
-        alpha=0.12,
-        label="comfort band",
-    )
-    ax_t.set_ylim(ymin, ymax)
+    _comfort_band(ax_t, t0, lo, hi, shown)
     ax_t.set_ylabel("room temperature [°C]")
     ax_t.legend(loc="best", fontsize="small", ncols=2)
     ax_p.axhline(0, color="k", lw=0.5)

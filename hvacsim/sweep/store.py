@@ -14,9 +14,7 @@ import io
 import json
 import logging
 import math
-import os
 import re
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -35,20 +33,6 @@ SPEC_COPY = "sweep.yaml"
 LOCK = ".sweep.lock"
 log = logging.getLogger(__name__)
 _SAFE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
-
-
-def write_bytes_atomic(path: Path, data: bytes) -> None:
-    """Write bytes through a temporary file in the same folder, fsync and rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def case_dir(out: Path, case_id: str) -> Path:
@@ -110,7 +94,7 @@ def write_case(
     _clear(folder)
     files = {**_safe(files), results.RESOLVED: resolved_yaml.encode("utf-8")}
     for name, content in files.items():
-        write_bytes_atomic(folder / name, content)
+        results.write_atomic_bytes(folder / name, content)
     marker = {**done, "files": {name: len(content) for name, content in sorted(files.items())}}
     results.write_json(folder / DONE, marker)
 
@@ -120,7 +104,7 @@ def write_failed_case(folder: Path, files: dict[str, bytes], error: str, tb: str
     folder.mkdir(parents=True, exist_ok=True)
     _clear(folder)
     for name, content in _safe(files).items():
-        write_bytes_atomic(folder / name, content)
+        results.write_atomic_bytes(folder / name, content)
     results.write_atomic(folder / ERROR, f"{error}\n\n{tb}".rstrip() + "\n")
 
 
