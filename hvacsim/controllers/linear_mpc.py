@@ -20,12 +20,13 @@ import time
 import numpy as np
 
 from hvacsim.controllers.base import Decision
-from hvacsim.controllers.nl_empc import _fit, safe_rule
+from hvacsim.controllers.nl_empc import RecedingHorizonMPC
 from hvacsim.errors import ScenarioError
 from hvacsim.mpc import linear_model as lin
-from hvacsim.mpc.problem import PLAN_FIELDS, Plan, StepData, Structure
-from hvacsim.mpc.solver import IpoptSolver, SolveResult
-from hvacsim.plant import Control, PlantState
+from hvacsim.mpc import model as mpc_model
+from hvacsim.mpc.problem import StepData, Structure
+from hvacsim.mpc.solver import IpoptSolver
+from hvacsim.plant import PlantState
 from hvacsim.scenario import Scenario
 
 log = logging.getLogger(__name__)
@@ -39,7 +40,7 @@ LP_OPTIONS: dict[str, str] = {
 }
 
 
-class LinearMPC:
+class LinearMPC(RecedingHorizonMPC):
     """The economic MPC with the model linearised around a fixed operating point.
 
     flow_kg_s, room_temp_c: u0 and y0 of each zone [kg/s, °C]; outdoor_temp_c: T_out0
@@ -55,15 +56,11 @@ class LinearMPC:
         outdoor_temp_c: float | None,
         warm_start: bool = True,
     ) -> None:
-        self.base = structure
-        self.solver = solver
-        self.warm_start = warm_start
+        super().__init__(structure, solver, warm_start)
         self._flow_kg_s = np.asarray(flow_kg_s, dtype=float)
         self._room_temp_c = np.asarray(room_temp_c, dtype=float)
         self._outdoor_temp_c = outdoor_temp_c
         self.linearised: lin.LinearisedModel | None = None
-        self._models: dict[int, tuple[Structure, object]] = {}
-        self._previous: Plan | None = None  # last plan actually followed
 
     def _linearised_for(self, data: StepData) -> lin.LinearisedModel:
         if self.linearised is None:
@@ -90,11 +87,7 @@ class LinearMPC:
     def checkpoint(self) -> dict[str, np.ndarray]:
         """What the controller carries to the next step: the plan it follows and the
         operating point's outdoor temperature, once resolved (see :meth:`restore`)."""
-        out: dict[str, np.ndarray] = {}
-        if self._previous is not None:
-            for name in PLAN_FIELDS:
-                out[f"plan.{name}"] = np.asarray(getattr(self._previous, name))
-            out["plan.objective"] = np.asarray(self._previous.objective)
+        out = self._checkpoint_plan()
         if self.linearised is not None:
             out["outdoor_temp_c"] = np.asarray(self.linearised.point.outdoor_temp_c)
         return out
@@ -102,11 +95,7 @@ class LinearMPC:
     def restore(self, saved: dict[str, np.ndarray]) -> None:
         """Continue from a :meth:`checkpoint` (a resumed run): the same plan to warm-start
         from and the same operating point as the interrupted run."""
-        if "plan.objective" in saved:
-            self._previous = Plan(
-                **{name: np.array(saved[f"plan.{name}"]) for name in PLAN_FIELDS},
-                objective=float(saved["plan.objective"]),
-            )
+        self._restore_plan(saved)
         if "outdoor_temp_c" in saved:
             self._outdoor_temp_c = float(saved["outdoor_temp_c"])
             self.linearised = None
@@ -116,40 +105,9 @@ class LinearMPC:
         t0 = time.perf_counter()
         lm = self._linearised_for(data)
         st, mdl = self._model_for(data.horizon_steps, lm)
-        lin.load_data(mdl, st, data)
-        guess = None
-        if self.warm_start and self._previous is not None:
-            guess = _fit(self._previous.shifted(1), data.horizon_steps)
-        lin.initialize(mdl, st, lm, data, guess)
-        result: SolveResult = self.solver.solve(mdl)
-        if result.usable:
-            plan = lin.extract_plan(mdl, st)
-            self._previous = plan
-            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
-            status, objective = result.status, plan.objective
-        else:
-            plan, objective = None, float("nan")
-            if self._previous is not None and len(self._previous.battery_power_kw) > 1:
-                self._previous = self._previous.shifted(1)
-                p = self._previous
-                control = Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
-                status = f"fallback-shifted-plan: {result.status}"
-            else:
-                self._previous = None
-                control = safe_rule(st, state, data)
-                status = f"fallback-safe-rule: {result.status}"
-            log.warning("solve ended %s (%s); %s", result.status, result.message, status)
-        return Decision(
-            control=control,
-            plan=plan,
-            status=status,
-            iterations=result.iterations,
-            objective=objective,
-            solve_time_s=time.perf_counter() - t0,
-            solver_time_s=result.wall_time_s,
-            ipopt_time_s=result.ipopt_time_s,
-            retried_cold=result.retried_cold,
-        )
+        mpc_model.load_data(mdl, st, data)
+        lin.initialize(mdl, st, lm, data, self._guess(data.horizon_steps))
+        return self._decide(t0, st, mdl, self.solver.solve(mdl), state, data)
 
 
 def operating_flow_kg_s(scenario: Scenario, structure: Structure) -> np.ndarray:

@@ -49,8 +49,9 @@ def safe_rule(st: Structure, state: PlantState, data: StepData) -> Control:
     return Control(flow_kg_s=flow, battery_power_kw=0.0)
 
 
-class NLEMPC:
-    """The nonlinear economic MPC controller."""
+class RecedingHorizonMPC:
+    """What the NL-EMPC and the linear MPC share: the plan followed, its warm-start
+    guess, its checkpoint and a step's decision with its fallbacks."""
 
     def __init__(self, structure: Structure, solver: IpoptSolver, warm_start: bool = True) -> None:
         self.base = structure
@@ -59,54 +60,38 @@ class NLEMPC:
         self._models: dict[int, tuple[Structure, object]] = {}
         self._previous: Plan | None = None  # last plan actually followed
 
-    def _model_for(self, horizon: int):
-        if horizon not in self._models:
-            st = self.base.with_horizon(horizon)
-            self._models.clear()  # shrinking horizons never come back to a length
-            self._models[horizon] = (st, mpc_model.build_model(st))
-        return self._models[horizon]
+    def _guess(self, horizon: int) -> Plan | None:
+        """The previous plan shifted by one step and fitted to ``horizon`` (warm start)."""
+        if self.warm_start and self._previous is not None:
+            return _fit(self._previous.shifted(1), horizon)
+        return None
 
-    def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the controller carries to the next step: the plan it follows and, for
-        the warm start, the last solve's multipliers (arrays; see :meth:`restore`)."""
+    def _checkpoint_plan(self) -> dict[str, np.ndarray]:
         out: dict[str, np.ndarray] = {}
         if self._previous is not None:
             for name in PLAN_FIELDS:
                 out[f"plan.{name}"] = np.asarray(getattr(self._previous, name))
             out["plan.objective"] = np.asarray(self._previous.objective)
-        if self._models:
-            ((horizon, (_, mdl)),) = self._models.items()
-            out["horizon"] = np.asarray(horizon)
-            duals = self.solver.warm_state(mdl)
-            if duals is not None:
-                for i, d in enumerate(duals):
-                    out[f"duals.{i}"] = d
         return out
 
-    def restore(self, saved: dict[str, np.ndarray]) -> None:
-        """Continue from a :meth:`checkpoint` (a resumed run)."""
+    def _restore_plan(self, saved: dict[str, np.ndarray]) -> None:
         if "plan.objective" in saved:
             self._previous = Plan(
                 **{name: np.array(saved[f"plan.{name}"]) for name in PLAN_FIELDS},
                 objective=float(saved["plan.objective"]),
             )
-        if "horizon" in saved:
-            _, mdl = self._model_for(int(saved["horizon"]))
-            if "duals.0" in saved:
-                self.solver.set_warm_state(mdl, tuple(saved[f"duals.{i}"] for i in range(3)))
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
-        t0 = time.perf_counter()
-        st, mdl = self._model_for(data.horizon_steps)
-        mpc_model.load_data(mdl, st, data)
-        guess = None
-        if self.warm_start and self._previous is not None:
-            guess = _fit(self._previous.shifted(1), data.horizon_steps)
-        # multipliers shift along with the primal point only while the window keeps its
-        # length (a shrinking horizon builds a new model, whose solver starts cold)
-        self.solver.warm_duals = guess is not None
-        mpc_model.initialize(mdl, st, data, guess)
-        result: SolveResult = self.solver.solve(mdl)
+    def _decide(
+        self,
+        t0: float,
+        st: Structure,
+        mdl,
+        result: SolveResult,
+        state: PlantState,
+        data: StepData,
+    ) -> Decision:
+        """The step's decision from a solve of ``mdl`` begun at ``t0``: the plan's first
+        control if the solve is usable, otherwise the shifted previous plan or the safe rule."""
         if result.usable:
             plan = mpc_model.extract_plan(mdl, st)
             self._previous = plan
@@ -135,6 +120,49 @@ class NLEMPC:
             ipopt_time_s=result.ipopt_time_s,
             retried_cold=result.retried_cold,
         )
+
+
+class NLEMPC(RecedingHorizonMPC):
+    """The nonlinear economic MPC controller."""
+
+    def _model_for(self, horizon: int):
+        if horizon not in self._models:
+            st = self.base.with_horizon(horizon)
+            self._models.clear()  # shrinking horizons never come back to a length
+            self._models[horizon] = (st, mpc_model.build_model(st))
+        return self._models[horizon]
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """What the controller carries to the next step: the plan it follows and, for
+        the warm start, the last solve's multipliers (arrays; see :meth:`restore`)."""
+        out = self._checkpoint_plan()
+        if self._models:
+            ((horizon, (_, mdl)),) = self._models.items()
+            out["horizon"] = np.asarray(horizon)
+            duals = self.solver.warm_state(mdl)
+            if duals is not None:
+                for i, d in enumerate(duals):
+                    out[f"duals.{i}"] = d
+        return out
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` (a resumed run)."""
+        self._restore_plan(saved)
+        if "horizon" in saved:
+            _, mdl = self._model_for(int(saved["horizon"]))
+            if "duals.0" in saved:
+                self.solver.set_warm_state(mdl, tuple(saved[f"duals.{i}"] for i in range(3)))
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        st, mdl = self._model_for(data.horizon_steps)
+        mpc_model.load_data(mdl, st, data)
+        guess = self._guess(data.horizon_steps)
+        # multipliers shift along with the primal point only while the window keeps its
+        # length (a shrinking horizon builds a new model, whose solver starts cold)
+        self.solver.warm_duals = guess is not None
+        mpc_model.initialize(mdl, st, data, guess)
+        return self._decide(t0, st, mdl, self.solver.solve(mdl), state, data)
 
 
 def _fit(plan: Plan, horizon: int) -> Plan:

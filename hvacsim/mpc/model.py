@@ -15,6 +15,8 @@ not paid for again).
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pyomo.environ as pyo
 
@@ -24,44 +26,15 @@ T_OUT, SOLAR, GAIN = 0, 1, 2
 
 
 def build_model(st: Structure) -> pyo.ConcreteModel:
-    """Build the model's structure; data enter through mutable parameters."""
+    """Build the model's structure; data enter through variables held by equal bounds."""
     th = st.thermal
-    n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+    n, m = len(th.node_names), len(th.zone_names)
     room = th.zone_index
     A, B, E = th.a, th.b, th.e
-    dt_h = st.dt_h
     mdl = pyo.ConcreteModel(name="nl_empc")
-    mdl.K = pyo.RangeSet(0, W - 1)
-    mdl.J = pyo.RangeSet(0, W)
-    mdl.J1 = pyo.RangeSet(1, W)
-    mdl.N = pyo.RangeSet(0, n - 1)
-    mdl.Z = pyo.RangeSet(0, m - 1)
-    mdl.D = pyo.RangeSet(0, 2)
-
-    # ---- data: variables held by equal bounds (Ipopt treats them as parameters), so that
-    # a solver interface that keeps the model's NLP from step to step sees new data
-    mdl.data_names = []
-    _data(mdl, "x0", mdl.N)
-    _data(mdl, "d", mdl.K, mdl.D)
-    _data(mdl, "price", mdl.K)
-    _data(mdl, "pload", mdl.K)
-    _data(mdl, "pv", mdl.K)
-    _data(mdl, "tmin", mdl.J1, mdl.Z)
-    _data(mdl, "tmax", mdl.J1, mdl.Z)
-    _data(mdl, "wmin", mdl.J1, mdl.Z)  # 1 = the band has this limit at that step
-    _data(mdl, "wmax", mdl.J1, mdl.Z)
-
-    # ---- variables
-    umin, umax = st.flow_min_kg_s, st.flow_max_kg_s
-    mdl.x = pyo.Var(mdl.J, mdl.N, initialize=20.0)
-    mdl.u = pyo.Var(mdl.K, mdl.Z, bounds=lambda _, k, z: (umin[z], umax[z]))
-    mdl.s = pyo.Var(mdl.J1, mdl.Z, bounds=(0.0, None), initialize=0.0)
-    mdl.pgrid = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
-    mdl.pcurt = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
-
-    @mdl.Constraint(mdl.N)
-    def initial_state(b, i):
-        return b.x[0, i] == b.x0[i]
+    declare_sets(mdl, st)
+    declare_data(mdl, st)
+    add_states(mdl, st)
 
     def v(b, k, z):  # u ∘ (T_s − y): the bilinear term
         return b.u[k, z] * (st.supply_air_temp_c[z] - b.x[k, room[z]])
@@ -100,98 +73,15 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     def hvac_limits(b, k):
         return pyo.inequality(0.0, b.hvac[k], st.hvac_power_max_kw)
 
-    # ---- battery
-    bat = st.battery
-    if bat is not None:
-        _data(mdl, "soc0")
-        # SOC bounds on the predicted states only: the measured SOC is what it is
-        mdl.soc = pyo.Var(
-            mdl.J,
-            bounds=lambda _, j: (bat.soc_min, bat.soc_max) if j > 0 else (None, None),
-            initialize=bat.soc_min,
-        )
-        keep = 1.0 - bat.decay_per_step
-        if bat.model == "paper":
-            mdl.pb = pyo.Var(
-                mdl.K, bounds=(-bat.discharge_max_kw, bat.charge_max_kw), initialize=0.0
-            )
+    add_battery(mdl, st)
+    add_grid_comfort_and_objective(mdl, st, lambda k: mdl.hvac[k])
+    mdl.time_first_index = set(TIME_FIRST_INDEX)
+    return mdl
 
-            @mdl.Expression(mdl.K)
-            def pbat(b, k):
-                return b.pb[k]
 
-            @mdl.Constraint(mdl.K)
-            def soc_dynamics(b, k):
-                return (
-                    b.soc[k + 1]
-                    == keep * b.soc[k] + bat.efficiency * b.pb[k] * dt_h / bat.capacity_kwh
-                )
-
-        else:
-            mdl.pch = pyo.Var(mdl.K, bounds=(0.0, bat.charge_max_kw), initialize=0.0)
-            mdl.pdis = pyo.Var(mdl.K, bounds=(0.0, bat.discharge_max_kw), initialize=0.0)
-
-            @mdl.Expression(mdl.K)
-            def pbat(b, k):
-                return b.pch[k] - b.pdis[k]
-
-            @mdl.Constraint(mdl.K)
-            def soc_dynamics(b, k):
-                stored = bat.charge_efficiency * b.pch[k] - b.pdis[k] / bat.discharge_efficiency
-                return b.soc[k + 1] == keep * b.soc[k] + stored * dt_h / bat.capacity_kwh
-
-        @mdl.Constraint()
-        def initial_soc(b):
-            return b.soc[0] == b.soc0
-
-    # ---- power balance and comfort
-    @mdl.Constraint(mdl.K)
-    def grid_balance(b, k):
-        pb = b.pbat[k] if bat is not None else 0.0
-        return b.pgrid[k] == b.hvac[k] + b.pload[k] + pb - (b.pv[k] - b.pcurt[k])
-
-    @mdl.Constraint(mdl.K)
-    def curtail_limit(b, k):
-        return b.pcurt[k] <= b.pv[k]
-
-    @mdl.Constraint(mdl.J1, mdl.Z)
-    def comfort_low(b, j, z):
-        return b.s[j, z] >= b.wmin[j, z] * (b.tmin[j, z] - b.x[j, room[z]])
-
-    @mdl.Constraint(mdl.J1, mdl.Z)
-    def comfort_high(b, j, z):
-        return b.s[j, z] >= b.wmax[j, z] * (b.x[j, room[z]] - b.tmax[j, z])
-
-    @mdl.Expression()
-    def energy_cost(b):
-        return sum(b.price[k] * b.pgrid[k] for k in b.K) * dt_h
-
-    @mdl.Expression()
-    def comfort_cost(b):
-        return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
-
-    total = mdl.energy_cost + mdl.comfort_cost
-    if st.demand_charge_per_kw > 0:
-        _data(mdl, "peak0")  # peak already metered in the billing window [kW]
-        _data(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
-        mdl.peak = pyo.Var(bounds=(0.0, None), initialize=0.0)
-
-        @mdl.Constraint(mdl.K)
-        def demand_peak(b, k):
-            return b.peak >= b.billed[k] * b.pgrid[k]
-
-        @mdl.Constraint()
-        def demand_floor(b):
-            return b.peak >= b.peak0
-
-        @mdl.Expression()
-        def demand_cost(b):
-            return st.demand_charge_per_kw * (b.peak - b.peak0)
-
-        total = total + mdl.demand_cost
-    mdl.objective = pyo.Objective(expr=total, sense=pyo.minimize)
-    # components indexed by the time step first (for shifting a solution forward)
-    mdl.time_first_index = {
+# components indexed by the time step first (for shifting a solution forward)
+TIME_FIRST_INDEX = frozenset(
+    {
         "x",
         "u",
         "s",
@@ -219,7 +109,159 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
         "billed",
         "demand_peak",
     }
-    return mdl
+)
+
+
+def declare_sets(mdl: pyo.ConcreteModel, st: Structure) -> None:
+    """The index sets: steps K = 0…W−1, states J = 0…W and J1 = 1…W, nodes N, zones Z,
+    disturbances D."""
+    th = st.thermal
+    n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+    mdl.K = pyo.RangeSet(0, W - 1)
+    mdl.J = pyo.RangeSet(0, W)
+    mdl.J1 = pyo.RangeSet(1, W)
+    mdl.N = pyo.RangeSet(0, n - 1)
+    mdl.Z = pyo.RangeSet(0, m - 1)
+    mdl.D = pyo.RangeSet(0, 2)
+
+
+def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
+    """Declare the step data (the battery's and the demand charge's are declared with
+    their parts): variables held by equal bounds (Ipopt treats them as parameters), so
+    that a solver interface that keeps the model's NLP from step to step sees new data.
+    Their names are listed in ``mdl.data_names``; :func:`load_data` writes them."""
+    mdl.data_names = []
+    _data(mdl, "x0", mdl.N)
+    _data(mdl, "d", mdl.K, mdl.D)
+    _data(mdl, "price", mdl.K)
+    _data(mdl, "pload", mdl.K)
+    _data(mdl, "pv", mdl.K)
+    _data(mdl, "tmin", mdl.J1, mdl.Z)
+    _data(mdl, "tmax", mdl.J1, mdl.Z)
+    _data(mdl, "wmin", mdl.J1, mdl.Z)  # 1 = the band has this limit at that step
+    _data(mdl, "wmax", mdl.J1, mdl.Z)
+
+
+def add_states(mdl: pyo.ConcreteModel, st: Structure) -> None:
+    """Node temperatures x, flows u, comfort slack s, grid power, curtailed PV and the
+    initial state x[0] = x0."""
+    umin, umax = st.flow_min_kg_s, st.flow_max_kg_s
+    mdl.x = pyo.Var(mdl.J, mdl.N, initialize=20.0)
+    mdl.u = pyo.Var(mdl.K, mdl.Z, bounds=lambda _, k, z: (umin[z], umax[z]))
+    mdl.s = pyo.Var(mdl.J1, mdl.Z, bounds=(0.0, None), initialize=0.0)
+    mdl.pgrid = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
+    mdl.pcurt = pyo.Var(mdl.K, bounds=(0.0, None), initialize=0.0)
+
+    @mdl.Constraint(mdl.N)
+    def initial_state(b, i):
+        return b.x[0, i] == b.x0[i]
+
+
+def add_battery(mdl: pyo.ConcreteModel, st: Structure) -> None:
+    """The battery (if any): SOC, its power (expression ``pbat``) and dynamics."""
+    bat = st.battery
+    if bat is None:
+        return
+    dt_h = st.dt_h
+    _data(mdl, "soc0")
+    # SOC bounds on the predicted states only: the measured SOC is what it is
+    mdl.soc = pyo.Var(
+        mdl.J,
+        bounds=lambda _, j: (bat.soc_min, bat.soc_max) if j > 0 else (None, None),
+        initialize=bat.soc_min,
+    )
+    keep = 1.0 - bat.decay_per_step
+    if bat.model == "paper":
+        mdl.pb = pyo.Var(mdl.K, bounds=(-bat.discharge_max_kw, bat.charge_max_kw), initialize=0.0)
+
+        @mdl.Expression(mdl.K)
+        def pbat(b, k):
+            return b.pb[k]
+
+        @mdl.Constraint(mdl.K)
+        def soc_dynamics(b, k):
+            return (
+                b.soc[k + 1] == keep * b.soc[k] + bat.efficiency * b.pb[k] * dt_h / bat.capacity_kwh
+            )
+
+    else:
+        mdl.pch = pyo.Var(mdl.K, bounds=(0.0, bat.charge_max_kw), initialize=0.0)
+        mdl.pdis = pyo.Var(mdl.K, bounds=(0.0, bat.discharge_max_kw), initialize=0.0)
+
+        @mdl.Expression(mdl.K)
+        def pbat(b, k):
+            return b.pch[k] - b.pdis[k]
+
+        @mdl.Constraint(mdl.K)
+        def soc_dynamics(b, k):
+            stored = bat.charge_efficiency * b.pch[k] - b.pdis[k] / bat.discharge_efficiency
+            return b.soc[k + 1] == keep * b.soc[k] + stored * dt_h / bat.capacity_kwh
+
+    @mdl.Constraint()
+    def initial_soc(b):
+        return b.soc[0] == b.soc0
+
+
+def add_grid_comfort_and_objective(
+    mdl: pyo.ConcreteModel, st: Structure, hvac_power_kw: Callable[[int], object]
+) -> None:
+    """Power balance, curtailment, comfort slack, the demand charge (if any) and the
+    objective; ``hvac_power_kw`` gives the HVAC power of step k as an expression."""
+    room = st.thermal.zone_index
+    dt_h = st.dt_h
+    bat = st.battery
+
+    @mdl.Constraint(mdl.K)
+    def grid_balance(b, k):
+        pb = b.pbat[k] if bat is not None else 0.0
+        return b.pgrid[k] == hvac_power_kw(k) + b.pload[k] + pb - (b.pv[k] - b.pcurt[k])
+
+    @mdl.Constraint(mdl.K)
+    def curtail_limit(b, k):
+        return b.pcurt[k] <= b.pv[k]
+
+    @mdl.Constraint(mdl.J1, mdl.Z)
+    def comfort_low(b, j, z):
+        return b.s[j, z] >= b.wmin[j, z] * (b.tmin[j, z] - b.x[j, room[z]])
+
+    @mdl.Constraint(mdl.J1, mdl.Z)
+    def comfort_high(b, j, z):
+        return b.s[j, z] >= b.wmax[j, z] * (b.x[j, room[z]] - b.tmax[j, z])
+
+    @mdl.Expression()
+    def energy_cost(b):
+        return sum(b.price[k] * b.pgrid[k] for k in b.K) * dt_h
+
+    @mdl.Expression()
+    def comfort_cost(b):
+        return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
+
+    total = mdl.energy_cost + mdl.comfort_cost
+    if st.demand_charge_per_kw > 0:
+        total = total + add_demand_charge(mdl, st)
+    mdl.objective = pyo.Objective(expr=total, sense=pyo.minimize)
+
+
+def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
+    """The peak variable over the billed grid power and the peak already metered; returns
+    the demand cost (expression)."""
+    _data(mdl, "peak0")  # peak already metered in the billing window [kW]
+    _data(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
+    mdl.peak = pyo.Var(bounds=(0.0, None), initialize=0.0)
+
+    @mdl.Constraint(mdl.K)
+    def demand_peak(b, k):
+        return b.peak >= b.billed[k] * b.pgrid[k]
+
+    @mdl.Constraint()
+    def demand_floor(b):
+        return b.peak >= b.peak0
+
+    @mdl.Expression()
+    def demand_cost(b):
+        return st.demand_charge_per_kw * (b.peak - b.peak0)
+
+    return mdl.demand_cost
 
 
 def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
@@ -267,10 +309,17 @@ def _put(var, value: float) -> None:
     var.set_value(value, skip_validation=True)
 
 
-def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Plan | None) -> None:
+def initialize(
+    mdl: pyo.ConcreteModel,
+    st: Structure,
+    data: StepData,
+    guess: Plan | None,
+    cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> None:
     """Set the initial point: a shifted previous plan, or a cold start.
 
-    The cold start holds the measured state over the window, flows at a tenth of
+    The cold start holds the measured state over the window (or takes the node
+    temperatures ``cold_temps(flows)``, W+1 × n, for its flows), flows at a tenth of
     their range above the minimum (the cubic fan power has zero slope at u = 0)
     and the battery idle.
     """
@@ -284,8 +333,8 @@ def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Pla
         grid = guess.grid_power_kw
         curt = guess.pv_curtailed_kw
     else:
-        temps = np.tile(data.x0, (W + 1, 1))
         flows = np.tile(st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s), (W, 1))
+        temps = np.tile(data.x0, (W + 1, 1)) if cold_temps is None else cold_temps(flows)
         soc = np.full(W + 1, data.soc0 if data.soc0 is not None else np.nan)
         pb = np.zeros(W)
         slack = np.zeros((W + 1, m))
@@ -312,6 +361,15 @@ def initialize(mdl: pyo.ConcreteModel, st: Structure, data: StepData, guess: Pla
             else:
                 mdl.pch[k] = float(np.clip(max(pb[k], 0.0), 0.0, bat.charge_max_kw))
                 mdl.pdis[k] = float(np.clip(max(-pb[k], 0.0), 0.0, bat.discharge_max_kw))
+    start_grid(mdl, st, data, grid)
+
+
+def start_grid(
+    mdl: pyo.ConcreteModel, st: Structure, data: StepData, grid: np.ndarray | None = None
+) -> None:
+    """Start the grid power at ``grid`` or, without it, at the power balance of the
+    starting point (through the model's ``hvac`` expression); the peak from it."""
+    W = st.horizon_steps
     for k in range(W):
         mdl.pgrid[k] = (
             max(0.0, float(grid[k])) if grid is not None else max(0.0, pyo.value(_net(mdl, k)))
