@@ -35,6 +35,10 @@ def _fail(exc: Exception, code: int = 2) -> typer.Exit:
     return typer.Exit(code)
 
 
+def _with_file(exc: ScenarioError, path: Path) -> ScenarioError:
+    return ScenarioError(exc.message, file=str(path), key=exc.key, line=exc.line)
+
+
 def _load(path: Path, overrides: list[str] | None):
     from hvacsim.scenario import load_scenario
 
@@ -104,6 +108,8 @@ def run(
             on_step = bar.update if bar is not None else None
             try:
                 result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=on_step)
+            except ScenarioError as exc:  # raised by the controller's own settings
+                raise exc if exc.file else _with_file(exc, scenario) from None
             finally:
                 if bar is not None:
                     bar.stop()
@@ -218,11 +224,17 @@ def validate(
 ) -> None:
     """Check a scenario file (and the data files it names) without running it."""
     from hvacsim.checks import scenario_warnings
+    from hvacsim.controllers import make_controller
     from hvacsim.profiles import build_profiles
+    from hvacsim.simulate import structure_of
 
     try:
         sc = _load(scenario, set_)
         build_profiles(sc)
+        # the controller's own settings (set-point, operating point) and the solver
+        make_controller(sc, structure_of(sc))
+    except ScenarioError as exc:
+        raise _fail(exc if exc.file else _with_file(exc, scenario)) from None
     except HvacsimError as exc:
         raise _fail(exc) from None
     for warning in scenario_warnings(sc):

@@ -207,13 +207,6 @@ def build_profiles(scenario: Scenario) -> Profiles:
             if neg.any():
                 clipped[col] = int(neg.sum())
                 truth.loc[neg, col] = 0.0
-    for col, count in clipped.items():
-        log.info(
-            "forecast error made the true %s negative in %d of %d steps; set to 0 there",
-            col,
-            count,
-            length,
-        )
 
     pv = scenario.pv
     if pv is None or (pv.rated_kw == 0 and pv.csv is None):

@@ -95,6 +95,9 @@ def run_scenario(
     after every step) instead of starting afresh; see :func:`resume_run`.
     """
     out = Path(out_dir)
+    # everything that can refuse the scenario (data files, controller settings, the
+    # solver) does so before any output folder is made
+    loop = ClosedLoop(scenario)
     if resume:
         saved, kept_rows = results.prepare_resume(out)
     else:
@@ -111,13 +114,15 @@ def run_scenario(
         for warning in scenario_warnings(scenario):
             log.warning("%s", warning)
         tariff = scenario.tariff
-        if tariff.demand_charge_per_kw > 0 and scenario.controller.kind != "nl-empc":
-            log.warning(
-                "controller.kind %s does not see the demand charge (only nl-empc plans for "
-                "it); kpis.json still bills it",
-                scenario.controller.kind,
+        if tariff.demand_charge_per_kw > 0 and scenario.controller.kind == "thermostat":
+            log.warning("the thermostat does not see the demand charge; kpis.json bills it")
+        for column, count in loop.profiles.clipped_steps.items():
+            log.info(
+                "forecast error made the true %s negative in %d of %d steps; set to 0 there",
+                column,
+                count,
+                len(loop.profiles.index),
             )
-        loop = ClosedLoop(scenario)
         th = loop.structure.thermal
         nodes, zones = list(th.node_names), list(th.zone_names)
         if resume:
@@ -192,7 +197,10 @@ def run_scenario(
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:
     """plan.csv as soon as the first solve is done (an interrupted run keeps it)."""
     if loop.first_plan is None:
-        log.warning("the first solve failed: no plan.csv")
+        if loop.scenario.controller.kind == "thermostat":
+            log.info("the thermostat makes no plan: no plan.csv")
+        else:
+            log.warning("the first solve failed: no plan.csv")
         return
     plan = results.plan_frame(
         loop.first_plan, loop.first_data, loop.profiles.index, nodes, zones, loop.structure.dt_h

@@ -264,3 +264,9 @@
 - file: loads-csv-negative.yaml
   fragment: 'load_kw must not be negative'
   key: 'loads.csv'
+- file: thermostat-setpoint-outside-band.yaml
+  fragment: 'lies outside the occupied comfort band'
+  key: 'controller.thermostat.setpoint_c'
+- file: linearisation-flow-outside-range.yaml
+  fragment: 'lies outside the flow range'
+  key: 'controller.linearisation.flow_kg_s'
