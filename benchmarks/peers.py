@@ -1,0 +1,542 @@
+"""hvacsim's NL-EMPC problem written in do-mpc and in plain CasADi, as closed-loop controllers.
+
+Both peers are objects with ``step(state, data) -> Decision`` that replace hvacsim's
+controller in :class:`hvacsim.simulate.ClosedLoop` (``loop.controller = peer``), so the
+plant, the truth and the forecasts are hvacsim's own. Each builds, from the same
+:class:`~hvacsim.mpc.problem.Structure` and, every step, the same
+:class:`~hvacsim.mpc.problem.StepData`, the NLP of docs/model.md (the one that
+hvacsim/mpc/model.py states):
+
+    minimise   Σ_k price_k P_T,k τ_h + penalty τ_h Σ_{j=1..W} Σ_z s_{j,z}
+    subject to x_{k+1} = A x_k + B (u_k ∘ (T_s − C x_k)) + E d_k,  x_0 measured
+               P_H,k = (c_a/COP) Σ_z u_{k,z} [d_p y_{k,z} + (1−d_p) T_out,k − T_s,z]
+                       + Σ_z P_rated,z (u_{k,z}/u_rated,z)³,   0 ≤ P_H,k ≤ P_H,max
+               u_min ≤ u_k ≤ u_max;  battery (paper or split) with E⁻ ≤ SOC_j ≤ E⁺, j ≥ 1
+               P_T,k = P_H,k + P_load,k + P_b,k − P_pv,k + P_curt,k ≥ 0,  0 ≤ P_curt,k ≤ P_pv,k
+               s_{j,z} ≥ w_min (T_min,j − y_{j,z}),  s_{j,z} ≥ w_max (y_{j,z} − T_max,j),  s ≥ 0
+
+where the band of StepData (row k: the band on the state at step k+1, the comfort margin
+already applied, NaN = no limit) gives T_min/T_max and the weights w (1 where the band has
+that limit, else 0), exactly as hvacsim.mpc.model.load_data does.
+
+- :class:`CasadiEMPC`: one ``nlpsol('ipopt')`` built once on SX expressions, the data as its
+  parameter vector ``p``. Decision variables are grouped per step k (x_{k+1}, SOC_{k+1},
+  u_k, battery power, P_curt,k, s_{k+1}), so shifting the last solution by one step is
+  a slice; P_T is an expression (its ≥ 0 is a constraint), and P_curt ≤ P_pv a bound
+  set each step. Warm start: ``warm="duals"`` (default) starts from the last solution
+  shifted by one step, primal and multipliers, with hvacsim's WARM_OPTIONS and
+  ``warm_start_init_point``; ``warm="primal"`` starts from the shifted primal point
+  with Ipopt's default options.
+- :class:`DoMPCEMPC`: do-mpc's discrete-time model (states: node temperatures and SOC;
+  inputs: flows, battery power, curtailment) with time-varying parameters for the
+  forecast, prices and bands; the HVAC power limits, P_T ≥ 0, P_curt ≤ P_pv and the two
+  comfort inequalities as ``set_nl_cons``; the SOC bounds on all predicted states
+  (``use_terminal_bounds`` so that SOC_W is bounded too). The comfort slack s_{k+1} is an
+  input of step k with s ≥ 0, penalised in the stage cost, and the band constrains the
+  predicted next room temperature (an expression of x_k, u_k, d_k). do-mpc's own soft
+  constraints (``soft_constraint=True``) would give one slack per side, the same optimum
+  mathematically, but Ipopt's bound relaxation (``bound_relax_factor`` 1e-8) lets each
+  slack sit at about −9e-9, and twice as many slacks moved the step-0 objective by 3e-6
+  relative: hence hvacsim's single two-sided slack. Solver options: do-mpc's
+  defaults; only the Ipopt printout is turned off (``supress_ipopt_output``) and CasADi
+  records the time of its callbacks (``record_time``). do-mpc warm-starts by itself
+  from its last (unshifted) solution.
+
+Both start their first solve from hvacsim's cold start (hvacsim.mpc.model.initialize):
+the measured state held over the window, flows at a tenth of their range, battery idle.
+"""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import casadi as ca
+import numpy as np
+
+from hvacsim.controllers.base import Decision
+from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.mpc.solver import WARM_OPTIONS
+from hvacsim.plant import Control, PlantState
+
+try:  # do-mpc calls numpy functions on casadi values; keep casadi's legacy result types quietly
+    ca.GlobalOptions.setNumpyMode(-1)
+except AttributeError:  # casadi before 3.8
+    pass
+
+BASE_OPTIONS = {"tol": 1e-8}  # the paper scenario's controller.solver.options
+
+
+def band_arrays(data: StepData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """T_min, T_max (0 where no limit) and their weights (1 where limited), W × zones."""
+    lo, hi = data.temp_min_c, data.temp_max_c
+    return (
+        np.nan_to_num(lo, nan=0.0),
+        np.nan_to_num(hi, nan=0.0),
+        (~np.isnan(lo)).astype(float),
+        (~np.isnan(hi)).astype(float),
+    )
+
+
+def cold_flows(st: Structure) -> np.ndarray:
+    """hvacsim's cold-start flow: a tenth of the range above the minimum."""
+    return st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s)
+
+
+def _powers(st: Structure, temps: np.ndarray, flows: np.ndarray, t_out: np.ndarray):
+    """Fan, chiller and HVAC power of a plan [kW] (numpy, for the Plan record)."""
+    rooms = temps[:-1, st.thermal.zone_index]
+    dp = st.return_ratio
+    chiller = (st.cp_air_j_per_kg_k / st.cop / 1000.0) * np.sum(
+        flows * (dp * rooms + (1.0 - dp) * t_out[:, None] - st.supply_air_temp_c), axis=1
+    )
+    fan = np.sum(st.fan_rated_power_w / 1000.0 * (flows / st.fan_rated_flow_kg_s) ** 3, axis=1)
+    return fan, chiller, fan + chiller
+
+
+def _symbolic_step(st: Structure, x, u, d):
+    """x_{k+1} and P_H,k of one step, symbolically (x: n, u: m, d: 3)."""
+    th = st.thermal
+    room = [int(i) for i in th.zone_index]
+    m = len(room)
+    ts = st.supply_air_temp_c
+    v = ca.vertcat(*[u[z] * (ts[z] - x[room[z]]) for z in range(m)])
+    x_next = ca.mtimes(ca.DM(th.a), x) + ca.mtimes(ca.DM(th.b), v) + ca.mtimes(ca.DM(th.e), d)
+    dp = st.return_ratio
+    chiller = (st.cp_air_j_per_kg_k / st.cop / 1000.0) * sum(
+        u[z] * (dp * x[room[z]] + (1.0 - dp) * d[0] - ts[z]) for z in range(m)
+    )
+    fan = sum(
+        st.fan_rated_power_w[z] / 1000.0 * (u[z] / st.fan_rated_flow_kg_s[z]) ** 3 for z in range(m)
+    )
+    return x_next, chiller + fan
+
+
+def _fallback(st: Structure, previous: Plan | None):
+    """Control when a solve fails: the previous plan shifted, or minimum flow."""
+    if previous is not None and len(previous.battery_power_kw) > 1:
+        p = previous.shifted(1)
+        return p, Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
+    return None, Control(st.flow_min_kg_s.copy(), 0.0)
+
+
+def _ipopt_own_time(stats: dict) -> tuple[float | None, float | None]:
+    """(solver wall time, of which inside Ipopt without the NLP callbacks) from stats."""
+    total = stats.get("t_wall_total")
+    if total is None:
+        return None, None
+    callbacks = sum(v for k, v in stats.items() if k.startswith("t_wall_nlp_"))
+    callbacks += stats.get("t_wall_callback_fun", 0.0)
+    return float(total), max(0.0, float(total) - float(callbacks))
+
+
+# ------------------------------------------------------------------------- CasADi
+class CasadiEMPC:
+    """The NL-EMPC in plain CasADi: nlpsol with Ipopt, built once, warm-started."""
+
+    name = "casadi"
+
+    def __init__(
+        self, st: Structure, options: dict | None = None, warm: str = "duals", expand: bool = True
+    ) -> None:
+        if warm not in ("duals", "primal", "none"):
+            raise ValueError(f"warm must be duals, primal or none, found {warm!r}")
+        self.st, self.warm = st, warm
+        th = st.thermal
+        n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+        bat = st.battery
+        self.n, self.m, self.W = n, m, W
+        self.nbat = 0 if bat is None else (1 if bat.model == "paper" else 2)
+        nsoc = 0 if bat is None else 1
+        # per-step block: x_{k+1} (n), soc_{k+1}, u_k (m), battery power, pcurt_k, s_{k+1} (m)
+        self.sl_x = slice(0, n)
+        self.sl_soc = slice(n, n + nsoc)
+        self.sl_u = slice(n + nsoc, n + nsoc + m)
+        o = n + nsoc + m
+        self.sl_b = slice(o, o + self.nbat)
+        self.i_curt = o + self.nbat
+        self.sl_s = slice(self.i_curt + 1, self.i_curt + 1 + m)
+        nb = self.i_curt + 1 + m
+        self.nb = nb
+        # per-step parameters: d (3), price, pload, pv, tmin, tmax, wmin, wmax (m each)
+        npk = 6 + 4 * m
+        self.npk = npk
+        w = ca.SX.sym("w", nb * W)
+        p = ca.SX.sym("p", n + 1 + npk * W)
+        dt_h = st.dt_h
+        x_prev, soc_prev = p[0:n], p[n]
+        obj, g, lbg, ubg = 0, [], [], []
+        room = [int(i) for i in th.zone_index]
+        for k in range(W):
+            blk = w[k * nb : (k + 1) * nb]
+            pk = p[n + 1 + k * npk : n + 1 + (k + 1) * npk]
+            d, price, pload, pv = pk[0:3], pk[3], pk[4], pk[5]
+            tmin, tmax = pk[6 : 6 + m], pk[6 + m : 6 + 2 * m]
+            wmin, wmax = pk[6 + 2 * m : 6 + 3 * m], pk[6 + 3 * m : 6 + 4 * m]
+            x_next, u = blk[self.sl_x], blk[self.sl_u]
+            pred, p_hvac = _symbolic_step(st, x_prev, u, d)
+            g.append(x_next - pred)
+            lbg += [0.0] * n
+            ubg += [0.0] * n
+            pbat = 0
+            if bat is not None:
+                soc_next = blk[n]
+                keep = 1.0 - bat.decay_per_step
+                if bat.model == "paper":
+                    pbat = blk[self.sl_b][0]
+                    stored = bat.efficiency * pbat
+                else:
+                    pch, pdis = blk[self.sl_b][0], blk[self.sl_b][1]
+                    pbat = pch - pdis
+                    stored = bat.charge_efficiency * pch - pdis / bat.discharge_efficiency
+                g.append(soc_next - (keep * soc_prev + stored * dt_h / bat.capacity_kwh))
+                lbg.append(0.0)
+                ubg.append(0.0)
+                soc_prev = soc_next
+            g.append(p_hvac)
+            lbg.append(0.0)
+            ubg.append(float(st.hvac_power_max_kw))
+            p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
+            g.append(p_grid)
+            lbg.append(0.0)
+            ubg.append(np.inf)
+            s = blk[self.sl_s]
+            y = ca.vertcat(*[x_next[room[z]] for z in range(m)])
+            g.append(s - wmin * (tmin - y))
+            g.append(s - wmax * (y - tmax))
+            lbg += [0.0] * (2 * m)
+            ubg += [np.inf] * (2 * m)
+            obj += price * p_grid * dt_h + st.comfort_penalty_per_kh * dt_h * ca.sum1(s)
+            x_prev = x_next
+        self.ng_k = len(lbg) // W
+        self.lbg, self.ubg = np.array(lbg), np.array(ubg)
+        base = dict(BASE_OPTIONS if options is None else options)
+        opts = {
+            "print_time": False,
+            "record_time": True,
+            "expand": expand,
+            "ipopt": {"print_level": 0, "sb": "yes", **base},
+        }
+        nlp = {"x": w, "p": p, "f": obj, "g": ca.vertcat(*g)}
+        self.solver = ca.nlpsol("empc", "ipopt", nlp, opts)
+        self.solver_warm = None
+        if warm == "duals":
+            wopts = {**opts, "ipopt": {**opts["ipopt"], **WARM_OPTIONS}}
+            wopts["ipopt"]["warm_start_init_point"] = "yes"
+            self.solver_warm = ca.nlpsol("empc_warm", "ipopt", nlp, wopts)
+        # bounds per block
+        lbx = np.full(nb, -np.inf)
+        ubx = np.full(nb, np.inf)
+        if bat is not None:
+            lbx[self.sl_soc], ubx[self.sl_soc] = bat.soc_min, bat.soc_max
+            if bat.model == "paper":
+                lbx[self.sl_b], ubx[self.sl_b] = -bat.discharge_max_kw, bat.charge_max_kw
+            else:
+                lbx[self.sl_b] = 0.0
+                ubx[self.sl_b] = [bat.charge_max_kw, bat.discharge_max_kw]
+        lbx[self.sl_u], ubx[self.sl_u] = st.flow_min_kg_s, st.flow_max_kg_s
+        lbx[self.i_curt] = 0.0
+        lbx[self.sl_s] = 0.0
+        self.lbx_blk, self.ubx_blk = lbx, ubx
+        self.last: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self.previous: Plan | None = None
+
+    def _params(self, data: StepData) -> np.ndarray:
+        tmin, tmax, wmin, wmax = band_arrays(data)
+        per = np.column_stack(
+            [
+                data.disturbances,
+                data.price_per_kwh,
+                data.load_kw,
+                data.pv_kw,
+                tmin,
+                tmax,
+                wmin,
+                wmax,
+            ]
+        )
+        soc0 = data.soc0 if data.soc0 is not None else 0.0
+        return np.concatenate([data.x0, [soc0], per.ravel()])
+
+    def _cold(self, data: StepData) -> np.ndarray:
+        blk = np.zeros((self.W, self.nb))
+        blk[:, self.sl_x] = data.x0
+        if self.st.battery is not None:
+            blk[:, self.sl_soc] = data.soc0
+        blk[:, self.sl_u] = cold_flows(self.st)
+        return blk.ravel()
+
+    def _shift(self, v: np.ndarray, width: int) -> np.ndarray:
+        b = v.reshape(self.W, width)
+        return np.vstack([b[1:], b[-1:]]).ravel()
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        st, W, nb = self.st, self.W, self.nb
+        p = self._params(data)
+        lbx = np.tile(self.lbx_blk, W)
+        ubx = np.tile(self.ubx_blk, W)
+        ubx[self.i_curt :: nb] = data.pv_kw
+        kwargs = {"p": p, "lbx": lbx, "ubx": ubx, "lbg": self.lbg, "ubg": self.ubg}
+        solver = self.solver
+        if self.last is not None and self.warm != "none":
+            x, lam_x, lam_g = self.last
+            kwargs["x0"] = np.clip(self._shift(x, nb), lbx, ubx)
+            if self.warm == "duals":
+                solver = self.solver_warm
+                kwargs["lam_x0"] = self._shift(lam_x, nb)
+                kwargs["lam_g0"] = self._shift(lam_g, self.ng_k)
+        else:
+            kwargs["x0"] = self._cold(data)
+        t_solve = time.perf_counter()
+        r = solver(**kwargs)
+        solver_wall = time.perf_counter() - t_solve
+        stats = solver.stats()
+        _, ipopt_own = _ipopt_own_time(stats)
+        ok = bool(stats.get("success"))
+        status = "optimal" if ok else str(stats.get("return_status"))
+        if ok:
+            x = np.asarray(r["x"]).ravel()
+            self.last = (x, np.asarray(r["lam_x"]).ravel(), np.asarray(r["lam_g"]).ravel())
+            plan = self._plan(data, x, float(r["f"]))
+            self.previous = plan
+            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            objective = plan.objective
+        else:
+            plan, control = _fallback(st, self.previous)
+            self.previous, objective = plan, float("nan")
+            status = f"fallback-shifted-plan: {status}"
+        return Decision(
+            control=control,
+            plan=plan if ok else None,
+            status=status,
+            iterations=int(stats.get("iter_count", 0)),
+            objective=objective,
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=solver_wall,
+            ipopt_time_s=ipopt_own,
+        )
+
+    def _plan(self, data: StepData, x: np.ndarray, objective: float) -> Plan:
+        st, W, m = self.st, self.W, self.m
+        blk = x.reshape(W, self.nb)
+        temps = np.vstack([data.x0, blk[:, self.sl_x]])
+        flows = blk[:, self.sl_u]
+        if st.battery is None:
+            soc, pb = np.full(W + 1, np.nan), np.zeros(W)
+        else:
+            soc = np.concatenate([[data.soc0], blk[:, self.sl_soc].ravel()])
+            b = blk[:, self.sl_b]
+            pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
+        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances[:, 0])
+        curt = blk[:, self.i_curt]
+        grid = p_hvac + data.load_kw + pb - data.pv_kw + curt
+        return Plan(
+            temps_c=temps,
+            soc=soc,
+            flow_kg_s=flows.copy(),
+            battery_power_kw=pb,
+            fan_power_kw=fan,
+            chiller_power_kw=chiller,
+            hvac_power_kw=p_hvac,
+            grid_power_kw=grid,
+            pv_curtailed_kw=curt.copy(),
+            slack_k=np.vstack([np.zeros((1, m)), blk[:, self.sl_s]]),
+            objective=objective,
+        )
+
+
+# ------------------------------------------------------------------------- do-mpc
+def _import_do_mpc():
+    with warnings.catch_warnings():  # optional features (ONNX, OPC UA, PyTorch) warn
+        warnings.simplefilter("ignore")
+        import do_mpc
+    return do_mpc
+
+
+class DoMPCEMPC:
+    """The NL-EMPC in do-mpc: discrete-time model, tvp forecasts, nl constraints."""
+
+    name = "do-mpc"
+
+    def __init__(self, st: Structure) -> None:
+        do_mpc = _import_do_mpc()
+        self.st = st
+        th = st.thermal
+        n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+        self.n, self.m, self.W = n, m, W
+        bat = st.battery
+        room = [int(i) for i in th.zone_index]
+        dt_h = st.dt_h
+
+        model = do_mpc.model.Model("discrete", "SX")
+        T = model.set_variable("_x", "T", shape=(n, 1))
+        u = model.set_variable("_u", "u", shape=(m, 1))
+        pcurt = model.set_variable("_u", "pcurt")
+        slack = model.set_variable("_u", "s", shape=(m, 1))  # s_{k+1}: comfort slack
+        d = model.set_variable("_tvp", "d", shape=(3, 1))
+        price = model.set_variable("_tvp", "price")
+        pload = model.set_variable("_tvp", "pload")
+        pv = model.set_variable("_tvp", "pv")
+        tmin = model.set_variable("_tvp", "tmin", shape=(m, 1))
+        tmax = model.set_variable("_tvp", "tmax", shape=(m, 1))
+        wmin = model.set_variable("_tvp", "wmin", shape=(m, 1))
+        wmax = model.set_variable("_tvp", "wmax", shape=(m, 1))
+        T_next, p_hvac = _symbolic_step(st, T, u, d)
+        model.set_rhs("T", T_next)
+        pbat = 0
+        if bat is not None:
+            soc = model.set_variable("_x", "soc")
+            keep = 1.0 - bat.decay_per_step
+            if bat.model == "paper":
+                pb = model.set_variable("_u", "pb")
+                pbat, stored = pb, bat.efficiency * pb
+            else:
+                pch = model.set_variable("_u", "pch")
+                pdis = model.set_variable("_u", "pdis")
+                pbat = pch - pdis
+                stored = bat.charge_efficiency * pch - pdis / bat.discharge_efficiency
+            model.set_rhs("soc", keep * soc + stored * dt_h / bat.capacity_kwh)
+        model.set_expression("p_grid", p_hvac + pload + pbat - pv + pcurt)
+        model.set_expression("p_hvac", p_hvac)
+        model.set_expression("y_next", ca.vertcat(*[T_next[room[z]] for z in range(m)]))
+        del tmin, tmax, wmin, wmax, price, p_hvac, pcurt, pv, slack  # setup() renews them
+        model.setup()
+        tvp, aux, inp = model.tvp, model.aux, model.u
+
+        mpc = do_mpc.controller.MPC(model)
+        mpc.settings.n_horizon = W
+        mpc.settings.t_step = th.dt_s
+        mpc.settings.use_terminal_bounds = True  # SOC bounds on SOC_W as on SOC_1…SOC_{W-1}
+        mpc.settings.store_full_solution = False
+        mpc.settings.supress_ipopt_output()
+        mpc.settings.nlpsol_opts["record_time"] = True
+        penalty = float(st.comfort_penalty_per_kh * dt_h)
+        lterm = tvp["price"] * aux["p_grid"] * dt_h + penalty * ca.sum1(inp["s"])
+        mpc.set_objective(lterm=lterm, mterm=ca.SX(0))
+        rterm = {"u": 0.0, "pcurt": 0.0, "s": 0.0}
+        if bat is not None:
+            rterm |= {"pb": 0.0} if bat.model == "paper" else {"pch": 0.0, "pdis": 0.0}
+        mpc.set_rterm(**rterm)
+        mpc.bounds["lower", "_u", "u"] = st.flow_min_kg_s
+        mpc.bounds["upper", "_u", "u"] = st.flow_max_kg_s
+        mpc.bounds["lower", "_u", "pcurt"] = 0.0
+        mpc.bounds["lower", "_u", "s"] = 0.0
+        if bat is not None:
+            mpc.bounds["lower", "_x", "soc"] = bat.soc_min
+            mpc.bounds["upper", "_x", "soc"] = bat.soc_max
+            if bat.model == "paper":
+                mpc.bounds["lower", "_u", "pb"] = -bat.discharge_max_kw
+                mpc.bounds["upper", "_u", "pb"] = bat.charge_max_kw
+            else:
+                mpc.bounds["lower", "_u", "pch"] = 0.0
+                mpc.bounds["upper", "_u", "pch"] = bat.charge_max_kw
+                mpc.bounds["lower", "_u", "pdis"] = 0.0
+                mpc.bounds["upper", "_u", "pdis"] = bat.discharge_max_kw
+        mpc.set_nl_cons("hvac_low", -aux["p_hvac"], ub=0.0)
+        mpc.set_nl_cons("hvac_high", aux["p_hvac"], ub=float(st.hvac_power_max_kw))
+        mpc.set_nl_cons("grid", -aux["p_grid"], ub=0.0)
+        mpc.set_nl_cons("curtail", inp["pcurt"] - tvp["pv"], ub=0.0)
+        y_next, s_next = aux["y_next"], inp["s"]
+        mpc.set_nl_cons("comfort_low", tvp["wmin"] * (tvp["tmin"] - y_next) - s_next, ub=0.0)
+        mpc.set_nl_cons("comfort_high", tvp["wmax"] * (y_next - tvp["tmax"]) - s_next, ub=0.0)
+        self._tvp = mpc.get_tvp_template()
+        mpc.set_tvp_fun(lambda t_now: self._tvp)
+        mpc.setup()
+        self.mpc = mpc
+        self._objective = ca.Function("objective", [mpc._opt_x, mpc._opt_p], [mpc._nlp_obj])
+        self._has_bat = bat is not None
+        self._first = True
+        self.previous: Plan | None = None
+
+    def _load(self, data: StepData) -> None:
+        tv = self._tvp
+        tmin, tmax, wmin, wmax = band_arrays(data)
+        for k in range(self.W + 1):
+            j = min(k, self.W - 1)  # row W is not used by the problem (mterm = 0)
+            tv["_tvp", k, "d"] = data.disturbances[j]
+            tv["_tvp", k, "price"] = data.price_per_kwh[j]
+            tv["_tvp", k, "pload"] = data.load_kw[j]
+            tv["_tvp", k, "pv"] = data.pv_kw[j]
+            tv["_tvp", k, "tmin"] = tmin[j]
+            tv["_tvp", k, "tmax"] = tmax[j]
+            tv["_tvp", k, "wmin"] = wmin[j]
+            tv["_tvp", k, "wmax"] = wmax[j]
+
+    def _x0(self, data: StepData) -> np.ndarray:
+        x = list(data.x0)
+        if self._has_bat:
+            x.append(data.soc0)
+        return np.array(x, dtype=float).reshape(-1, 1)
+
+    def step(self, state: PlantState, data: StepData) -> Decision:
+        t0 = time.perf_counter()
+        mpc, st = self.mpc, self.st
+        self._load(data)
+        x0 = self._x0(data)
+        if self._first:  # hvacsim's cold start: the state held, flows at a tenth, idle
+            mpc.x0 = x0
+            u0 = mpc.u0
+            u0["u"] = cold_flows(st)
+            mpc.u0 = u0
+            mpc.set_initial_guess()
+            self._first = False
+        t_solve = time.perf_counter()
+        u0 = np.asarray(mpc.make_step(x0)).ravel()
+        solver_wall = time.perf_counter() - t_solve
+        stats = mpc.solver_stats
+        total, ipopt_own = _ipopt_own_time(stats)
+        ok = bool(stats.get("success"))
+        status = "optimal" if ok else str(stats.get("return_status"))
+        if ok:
+            objective = float(self._objective(mpc.opt_x_num, mpc.opt_p_num))
+            plan = self._plan(data, objective)
+            self.previous = plan
+            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            del u0
+        else:
+            plan, control = _fallback(st, self.previous)
+            self.previous, objective = plan, float("nan")
+            status = f"fallback-shifted-plan: {status}"
+        return Decision(
+            control=control,
+            plan=plan if ok else None,
+            status=status,
+            iterations=int(stats.get("iter_count", 0)),
+            objective=objective,
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=solver_wall if total is None else total,
+            ipopt_time_s=ipopt_own,
+        )
+
+    def _plan(self, data: StepData, objective: float) -> Plan:
+        st, W, n, m = self.st, self.W, self.n, self.m
+        sol = self.mpc.opt_x_num_unscaled
+        xs = np.array(ca.horzcat(*sol["_x", :, 0, -1])).T  # (W+1) × states
+        us = np.array(ca.horzcat(*sol["_u", :, 0])).T  # W × inputs
+        temps = xs[:, :n]
+        flows = us[:, :m]
+        # do-mpc orders the inputs as declared: u (m), pcurt, s (m), then pb or pch, pdis
+        curt, slack = us[:, m], us[:, m + 1 : 2 * m + 1]
+        bat = st.battery
+        if bat is None:
+            soc, pb = np.full(W + 1, np.nan), np.zeros(W)
+        else:
+            soc = xs[:, n]
+            o = 2 * m + 1
+            pb = us[:, o] if bat.model == "paper" else us[:, o] - us[:, o + 1]
+        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances[:, 0])
+        grid = p_hvac + data.load_kw + pb - data.pv_kw + curt
+        return Plan(
+            temps_c=temps.copy(),
+            soc=np.asarray(soc, dtype=float).copy(),
+            flow_kg_s=flows.copy(),
+            battery_power_kw=np.asarray(pb, dtype=float).copy(),
+            fan_power_kw=fan,
+            chiller_power_kw=chiller,
+            hvac_power_kw=p_hvac,
+            grid_power_kw=grid,
+            pv_curtailed_kw=curt.copy(),
+            slack_k=np.vstack([np.zeros((1, m)), slack]),
+            objective=objective,
+        )
