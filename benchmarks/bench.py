@@ -673,6 +673,9 @@ def report(res: dict) -> str:
         lines += ["", "## Targets", "", "| target | measured | met |", "|---|---|---|"]
         for t in tg:
             lines.append(f"| {t['target']} | {t['measured']} | {t['met']} |")
+    reasons = why(res)
+    if reasons:
+        lines += ["", "## Why the missed targets are missed", "", *reasons]
     prof = res.get("profile")
     if prof:
         lines += [
@@ -685,6 +688,79 @@ def report(res: dict) -> str:
             "```",
         ]
     return "\n".join(lines) + "\n"
+
+
+def why(res: dict) -> list[str]:
+    """The measured reasons for each missed target (bullets of the report)."""
+    out = []
+    missed = {t["target"].split(" ≤")[0].split(" <")[0] for t in res.get("targets", [])}
+    missed = {
+        t
+        for t in missed
+        if any(r["met"] == "no" and r["target"].startswith(t) for r in res["targets"])
+    }
+    day = res.get("paper_day")
+    if day and "hvacsim / plain CasADi" in missed:
+        q = day["ratios"].get("hvacsim/casadi")
+        if q:
+            out.append(
+                f"- **hvacsim / CasADi**: hvacsim needs {q['iterations']:.2f}× the Ipopt "
+                f"iterations, {q['ipopt_time_per_iteration']:.2f}× Ipopt's own time per "
+                f"iteration and {q['outside_ipopt']:.2f}× the time outside Ipopt. The time per "
+                "iteration is mostly the Ipopt build: `benchmarks/ipopt_builds.py` solves one "
+                "NLP through both builds with the same callbacks, and cyipopt-wheels' Ipopt "
+                "3.14.11 / MUMPS 5.5.1 / OpenBLAS 0.3.15 takes 2.8-3.0× CasADi's Ipopt 3.14.19 "
+                "/ MUMPS 5.8.2 for the same 26 iterations. Both warm-start the same way; the "
+                "extra iterations are already there cold (step 0: 41 against 26) and come "
+                "with the formulation, which differs (hvacsim keeps grid power and x_0 as "
+                "variables and the data as fixed variables); not investigated further. "
+                "Outside Ipopt, CasADi evaluates compiled SX functions while hvacsim "
+                "goes through PyNumero/ASL callbacks and Pyomo components (next item)."
+            )
+    if day and "controller step" in missed:
+        m = day["hvacsim_detail"]["split_median_s"]
+        parts = [
+            ("model callbacks", "callbacks"),
+            ("extract_plan", "extract_plan"),
+            ("initialize", "initialize"),
+            ("load_data", "load_data"),
+            ("cyipopt problem object", "cyipopt_setup"),
+            ("bounds/x0/values/duals copies", "session_other"),
+        ]
+        total = sum(m[k] for _, k in parts) + m["controller_other"]
+        out.append(
+            f"- **controller step / Ipopt's own time**: a warm step spends "
+            f"{1000 * total:.1f} ms outside Ipopt's own {1000 * m['ipopt_own']:.1f} ms: "
+            + ", ".join(f"{name} {1000 * m[k]:.1f} ms" for name, k in parts)
+            + ". The profile below shows where: Pyomo expression evaluation "
+            "(`visitor.py` dfs_postorder_stack, from `pyo.value` of the fan/chiller/HVAC "
+            "expressions in extract_plan and of the grid balance in initialize) and "
+            "thousands of `Var.set_value` calls per step (initialize, and the solution "
+            "copied back into the model), besides the ASL callbacks themselves."
+        )
+    sc = res.get("scaling")
+    if sc and "per-step time exponent in W × zones" in missed:
+        h = sc["fit_step_wall_per_iteration_s"]
+        nnz = sorted({(p["zones"], p["nodes"], p["a_nonzeros"]) for p in sc["points"]})
+        out.append(
+            f"- **scaling**: the time per Ipopt iteration grows as W^{h['exponent_in_W']:.2f}"
+            f" · zones^{h['exponent_in_zones']:.2f}: linear in the horizon, superlinear in "
+            "the zones, because the discretised A = e^{A_c τ} is dense: "
+            + ", ".join(f"{z} zones: {n} nodes, {a} nonzeros" for z, n, a in nnz)
+            + " per step of the dynamics (n², although the RC network is a chain), which "
+            "the dynamics constraints carry into the Jacobian and MUMPS. The warm "
+            "iterations also vary with the point (5-17), which the per-step fit includes."
+        )
+    year = res.get("year")
+    if year and "chained year" in missed:
+        out.append(
+            f"- **chained year**: {year['wall_time_s'] / 60:.1f} min, "
+            f"{year['wall_time_s'] / year['days']:.1f} s per day. A chain runs its cases in "
+            "order (each day starts from the previous day's final state), so the "
+            f"{year['workers']} workers cannot overlap; under 30 min needs ≤ 4.9 s per day, "
+            "40 % of what a day takes in the sweep."
+        )
+    return out
 
 
 def targets(res: dict) -> list[dict]:
@@ -723,8 +799,32 @@ def targets(res: dict) -> list[dict]:
             sc["fit_step_wall_s"]["exponent_in_W_x_zones"],
             TARGETS["scaling_exponent"],
         )
-    out.append({"target": "chained year < 30 min", "measured": "see `make bench-year`", "met": "–"})
+    year = latest_year(res)
+    if year is None or year.get("days") != 365:
+        out.append(
+            {"target": "chained year < 30 min", "measured": "see `make bench-year`", "met": "–"}
+        )
+    else:
+        row(
+            f"chained year < 30 min (`make bench-year`, {year['date'][:10]})",
+            year["wall_time_s"] / 60.0,
+            TARGETS["year_wall_s"] / 60.0,
+            fmt="{:.1f} min",
+        )
     return out
+
+
+def latest_year(res: dict) -> dict | None:
+    """The newest part-4 result (benchmarks/results/*-year.json), if any."""
+    files = sorted(RESULTS.glob("*-year.json"))
+    if not files:
+        return None
+    try:
+        year = json.loads(files[-1].read_text())
+    except (OSError, ValueError):
+        return None
+    res["year"] = {k: year.get(k) for k in ("date", "days", "workers", "wall_time_s")}
+    return year
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -738,7 +838,21 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--kinds", nargs="+", default=list(KINDS), choices=list(KINDS))
     ap.add_argument("--out", type=Path, default=RESULTS)
     ap.add_argument("--tag", default=None, help="file name stem (default: today's date)")
+    ap.add_argument(
+        "--report",
+        type=Path,
+        default=None,
+        help="only rewrite the markdown of an earlier results JSON (with the newest year)",
+    )
     args = ap.parse_args(argv)
+    if args.report is not None:
+        res = json.loads(args.report.read_text())
+        res["targets"] = targets(res)
+        args.report.write_text(json.dumps(res, indent=1, default=float) + "\n")
+        md = report(res)
+        args.report.with_suffix(".md").write_text(md)
+        print(md)
+        return 0
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     warnings.filterwarnings("ignore", module="do_mpc")
     kinds = tuple(args.kinds)
