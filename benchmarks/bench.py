@@ -314,10 +314,10 @@ def hvacsim_detail(runs: list[dict]) -> dict:
         for c, b, ld, ini, sc, ex in zip(
             ctrl,
             split["build_model"],
-            split["load_data"],
-            split["initialize"],
+            split["data_values"],
+            split["start_values"],
             split["solver_call"],
-            split["extract_plan"],
+            split["plan_from_values"],
             strict=True,
         )
     ]
@@ -558,15 +558,15 @@ def report(res: dict) -> str:
             "|---|---|---|---|",
         ]
         parts = [
-            ("model update: load_data", "load_data"),
-            ("model update: initialize (warm start)", "initialize"),
+            ("model update: data_values", "data_values"),
+            ("model update: start_values (warm start)", "start_values"),
             ("solver call: cyipopt problem object", "cyipopt_setup"),
             ("solver call: Ipopt's own time", "ipopt_own"),
-            ("solver call: model callbacks (PyNumero/ASL evaluations)", "callbacks"),
+            ("solver call: model callbacks (ASL evaluations)", "callbacks"),
             ("solver call: other (bounds, x0, values and duals copied)", "session_other"),
             ("solver call: PyNumero NLP build (step 0)", "nlp_build"),
             ("Pyomo model build (step 0)", "build_model"),
-            ("result extraction: extract_plan", "extract_plan"),
+            ("result extraction: plan_from_values", "plan_from_values"),
             ("rest of the controller step", "controller_other"),
             ("rest of the closed-loop step (forecast, plant, record)", "loop_other"),
         ]
@@ -721,9 +721,9 @@ def why(res: dict) -> list[str]:
         m = day["hvacsim_detail"]["split_median_s"]
         parts = [
             ("model callbacks", "callbacks"),
-            ("extract_plan", "extract_plan"),
-            ("initialize", "initialize"),
-            ("load_data", "load_data"),
+            ("plan_from_values", "plan_from_values"),
+            ("start_values", "start_values"),
+            ("data_values", "data_values"),
             ("cyipopt problem object", "cyipopt_setup"),
             ("bounds/x0/values/duals copies", "session_other"),
         ]

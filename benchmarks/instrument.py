@@ -3,12 +3,13 @@
 :func:`install` wraps (without changing hvacsim's files)
 
 - ``hvacsim.mpc.model.build_model`` (the Pyomo model, once per run),
-- ``hvacsim.mpc.model.load_data`` and ``initialize`` (the model update of each step),
+- ``hvacsim.mpc.model.data_values`` and ``start_values`` (each step's data and starting
+  point as arrays),
 - ``hvacsim.mpc.solver.IpoptSolver.solve`` (the solver call), and inside it
   ``NlpSession.__init__`` (PyNumero's NLP, once per run), ``_Problem.__init__``
   (cyipopt's problem object, every solve) and ``_Problem.solve`` (the Ipopt run, whose
   model callbacks ``_Problem`` itself times as ``callback_time_s``),
-- ``hvacsim.mpc.model.extract_plan`` (the result extraction).
+- ``hvacsim.mpc.model.plan_from_values`` (the result extraction).
 
 Each call adds its wall time to the :class:`StepTimes` of the current step
 (:func:`new_step`). The controller (hvacsim.controllers.nl_empc) looks these functions up
@@ -24,13 +25,13 @@ from dataclasses import asdict, dataclass
 FIELDS = (
     "build_model",  # Pyomo model (first step only)
     "nlp_build",  # PyNumero NLP (first solve only)
-    "load_data",
-    "initialize",
+    "data_values",
+    "start_values",
     "solver_call",  # IpoptSolver.solve, all of it
     "cyipopt_setup",  # constructing cyipopt's problem object (inside solver_call)
     "ipopt_run",  # cyipopt Problem.solve wall (inside solver_call)
     "callbacks",  # of which in the Python callbacks that evaluate the model
-    "extract_plan",
+    "plan_from_values",
 )
 
 
@@ -38,13 +39,13 @@ FIELDS = (
 class StepTimes:
     build_model: float = 0.0
     nlp_build: float = 0.0
-    load_data: float = 0.0
-    initialize: float = 0.0
+    data_values: float = 0.0
+    start_values: float = 0.0
     solver_call: float = 0.0
     cyipopt_setup: float = 0.0
     ipopt_run: float = 0.0
     callbacks: float = 0.0
-    extract_plan: float = 0.0
+    plan_from_values: float = 0.0
 
     def as_dict(self) -> dict[str, float]:
         return asdict(self)
@@ -82,7 +83,7 @@ def install() -> None:
         return
     from hvacsim.mpc import model, solver
 
-    for name in ("build_model", "load_data", "initialize", "extract_plan"):
+    for name in ("build_model", "data_values", "start_values", "plan_from_values"):
         setattr(model, name, _timed(name, getattr(model, name)))
     solver.IpoptSolver.solve = _timed("solver_call", solver.IpoptSolver.solve)
     solver.NlpSession.__init__ = _timed("nlp_build", solver.NlpSession.__init__)

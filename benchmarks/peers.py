@@ -17,7 +17,7 @@ hvacsim/mpc/model.py states):
 
 where the band of StepData (row k: the band on the state at step k+1, the comfort margin
 already applied, NaN = no limit) gives T_min/T_max and the weights w (1 where the band has
-that limit, else 0), exactly as hvacsim.mpc.model.load_data does.
+that limit, else 0), exactly as hvacsim.mpc.model.data_values does.
 
 - :class:`CasadiEMPC`: one ``nlpsol('ipopt')`` built once on SX expressions, the data as its
   parameter vector ``p``. Decision variables are grouped per step k (x_{k+1}, SOC_{k+1},
@@ -42,7 +42,7 @@ that limit, else 0), exactly as hvacsim.mpc.model.load_data does.
   records the time of its callbacks (``record_time``). do-mpc warm-starts by itself
   from its last (unshifted) solution.
 
-Both start their first solve from hvacsim's cold start (hvacsim.mpc.model.initialize):
+Both start their first solve from hvacsim's cold start (hvacsim.mpc.model.start_values):
 the measured state held over the window, flows at a tenth of their range, battery idle.
 """
 

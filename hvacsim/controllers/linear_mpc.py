@@ -105,9 +105,9 @@ class LinearMPC(RecedingHorizonMPC):
         t0 = time.perf_counter()
         lm = self._linearised_for(data)
         st, mdl = self._model_for(data.horizon_steps, lm)
-        mpc_model.load_data(mdl, st, data)
-        lin.initialize(mdl, st, lm, data, self._guess(data.horizon_steps))
-        return self._decide(t0, st, mdl, self.solver.solve(mdl), state, data)
+        start = lin.start_values(st, lm, data, self._guess(data.horizon_steps))
+        result = self.solver.solve(mdl, mpc_model.data_values(st, data), start)
+        return self._decide(t0, st, result, state, data, lin.plan_powers(lm))
 
 
 def operating_flow_kg_s(scenario: Scenario, structure: Structure) -> np.ndarray:

@@ -85,15 +85,16 @@ class RecedingHorizonMPC:
         self,
         t0: float,
         st: Structure,
-        mdl,
         result: SolveResult,
         state: PlantState,
         data: StepData,
+        powers: mpc_model.PlanPowers = mpc_model.nl_plan_powers,
     ) -> Decision:
-        """The step's decision from a solve of ``mdl`` begun at ``t0``: the plan's first
-        control if the solve is usable, otherwise the shifted previous plan or the safe rule."""
+        """The step's decision from a solve begun at ``t0``: the plan's first control if
+        the solve is usable, otherwise the shifted previous plan or the safe rule.
+        ``powers``: the model's fan, chiller and HVAC power of a solution."""
         if result.usable:
-            plan = mpc_model.extract_plan(mdl, st)
+            plan = mpc_model.plan_from_values(st, result.values, result.objective, powers)
             self._previous = plan
             control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
             status, objective = result.status, plan.objective
@@ -156,13 +157,13 @@ class NLEMPC(RecedingHorizonMPC):
     def step(self, state: PlantState, data: StepData) -> Decision:
         t0 = time.perf_counter()
         st, mdl = self._model_for(data.horizon_steps)
-        mpc_model.load_data(mdl, st, data)
         guess = self._guess(data.horizon_steps)
         # multipliers shift along with the primal point only while the window keeps its
         # length (a shrinking horizon builds a new model, whose solver starts cold)
         self.solver.warm_duals = guess is not None
-        mpc_model.initialize(mdl, st, data, guess)
-        return self._decide(t0, st, mdl, self.solver.solve(mdl), state, data)
+        start = mpc_model.start_values(st, data, guess)
+        result = self.solver.solve(mdl, mpc_model.data_values(st, data), start)
+        return self._decide(t0, st, result, state, data)
 
 
 def _fit(plan: Plan, horizon: int) -> Plan:

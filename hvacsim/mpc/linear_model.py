@@ -191,16 +191,22 @@ def initialize(
     data: StepData,
     guess: Plan | None,
 ) -> None:
-    """Set Ipopt's starting point: a shifted previous plan, or a cold start
-    (:func:`hvacsim.mpc.model.initialize`).
+    """Set the model's variables to :func:`start_values`."""
+    mpc_model.write_values(mdl, start_values(st, lm, data, guess))
+
+
+def start_values(
+    st: Structure, lm: LinearisedModel, data: StepData, guess: Plan | None
+) -> dict[str, np.ndarray]:
+    """Ipopt's starting point: a shifted previous plan, or a cold start
+    (:func:`hvacsim.mpc.model.start_values`).
 
     The cold start rolls the linear model forward from the measured state with the
     flows at a tenth of their range above the minimum and the battery idle, so that the
     starting point satisfies the dynamics. p_H starts at the linear model's power, the
     curtailment within the forecast PV and the grid power at the power balance.
     """
-    W, m = st.horizon_steps, len(st.supply_air_temp_c)
-    room = st.thermal.zone_index
+    W = st.horizon_steps
 
     def rollout(flows: np.ndarray) -> np.ndarray:
         temps = np.empty((W + 1, len(data.x0)))
@@ -209,11 +215,40 @@ def initialize(
             temps[k + 1] = lm.predict(temps[k], flows[k], data.disturbances[k])
         return temps
 
-    mpc_model.initialize(mdl, st, data, guess, cold_temps=rollout)
-    for k in range(W):
-        mdl.pcurt[k] = min(pyo.value(mdl.pcurt[k]), float(data.pv_kw[k]))
-        flows = np.array([pyo.value(mdl.u[k, z]) for z in range(m)])
-        rooms = np.array([pyo.value(mdl.x[k, i]) for i in room])
-        ph = lm.hvac_power_kw(flows, rooms, float(data.disturbances[k, T_OUT]))
-        mdl.ph[k] = min(ph, st.hvac_power_max_kw)
-    mpc_model.start_grid(mdl, st, data)
+    out = mpc_model.start_values(st, data, guess, cold_temps=rollout)
+    out["pcurt"] = np.minimum(out["pcurt"], data.pv_kw)
+    fan, chiller = tangent_powers(lm, st, out["u"], out["x"], data.disturbances)
+    out["ph"] = np.minimum(np.maximum(0.0, fan + chiller), st.hvac_power_max_kw)
+    mpc_model.start_grid(st, data, out, mpc_model.net_power_kw(st, data, out, out["ph"]))
+    return out
+
+
+def tangent_powers(
+    lm: LinearisedModel,
+    st: Structure,
+    flows: np.ndarray,
+    temps: np.ndarray,
+    disturbances: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The tangent fan and chiller power of each step [kW] (the expressions ``fan`` and
+    ``chiller`` of :func:`build_model`); arguments as :func:`hvacsim.mpc.model.hvac_powers`."""
+    flows = np.asarray(flows, dtype=float)
+    rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
+    fan = np.sum(lm.fan_kw + lm.fan_kw_per_kg_s * flows, axis=1)
+    chiller = (
+        lm.chiller_kw
+        + np.sum(lm.chiller_kw_per_kg_s * flows + lm.chiller_kw_per_k_room * rooms, axis=1)
+        + lm.chiller_kw_per_k_out * np.asarray(disturbances)[:, T_OUT]
+    )
+    return fan, chiller
+
+
+def plan_powers(lm: LinearisedModel):
+    """The plan's powers of a solution of the linear program: tangent fan and chiller
+    power, and the modelled HVAC power p_H."""
+
+    def powers(st: Structure, values: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        fan, chiller = tangent_powers(lm, st, values["u"], values["x"], values["d"])
+        return fan, chiller, np.array(values["ph"], dtype=float)
+
+    return powers

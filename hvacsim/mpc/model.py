@@ -264,36 +264,41 @@ def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
     return mdl.demand_cost
 
 
-def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
-    """Write one step's measured state and forecast into the model's parameters."""
+def data_values(st: Structure, data: StepData) -> dict[str, np.ndarray]:
+    """One step's measured state and forecast as the values of the model's data
+    variables (``mdl.data_names``), each shaped like its component's index."""
     W = st.horizon_steps
     if data.horizon_steps != W:
         raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
-    for i, val in enumerate(data.x0):
-        _put(mdl.x0[i], val)
-    for k in range(W):
-        _put(mdl.price[k], data.price_per_kwh[k])
-        _put(mdl.pload[k], data.load_kw[k])
-        _put(mdl.pv[k], data.pv_kw[k])
-        for e in range(3):
-            _put(mdl.d[k, e], data.disturbances[k, e])
-        for z in range(data.temp_min_c.shape[1]):
-            lo, hi = data.temp_min_c[k, z], data.temp_max_c[k, z]
-            _put(mdl.wmin[k + 1, z], 0.0 if np.isnan(lo) else 1.0)
-            _put(mdl.tmin[k + 1, z], 0.0 if np.isnan(lo) else lo)
-            _put(mdl.wmax[k + 1, z], 0.0 if np.isnan(hi) else 1.0)
-            _put(mdl.tmax[k + 1, z], 0.0 if np.isnan(hi) else hi)
+    lo, hi = np.asarray(data.temp_min_c, dtype=float), np.asarray(data.temp_max_c, dtype=float)
+    out = {
+        "x0": np.asarray(data.x0, dtype=float),
+        "d": np.asarray(data.disturbances, dtype=float),
+        "price": np.asarray(data.price_per_kwh, dtype=float),
+        "pload": np.asarray(data.load_kw, dtype=float),
+        "pv": np.asarray(data.pv_kw, dtype=float),
+        # row k is the band on the state at step k + 1 (the index set J1 = 1…W)
+        "wmin": (~np.isnan(lo)).astype(float),
+        "tmin": np.nan_to_num(lo, nan=0.0),
+        "wmax": (~np.isnan(hi)).astype(float),
+        "tmax": np.nan_to_num(hi, nan=0.0),
+    }
     if st.battery is not None:
         if data.soc0 is None:
             raise ValueError("the model has a battery but the step data no SOC")
-        _put(mdl.soc0, data.soc0)
+        out["soc0"] = np.asarray(float(data.soc0))
     if st.demand_charge_per_kw > 0:
         billed = np.ones(W) if data.demand_billed is None else np.asarray(data.demand_billed)
         if billed.shape != (W,):
             raise ValueError(f"demand_billed has shape {billed.shape}, the model ({W},)")
-        _put(mdl.peak0, data.peak_so_far_kw)
-        for k in range(W):
-            _put(mdl.billed[k], billed[k])
+        out["peak0"] = np.asarray(float(data.peak_so_far_kw))
+        out["billed"] = billed.astype(float)
+    return out
+
+
+def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
+    """Write one step's measured state and forecast into the model's data variables."""
+    write_values(mdl, data_values(st, data), hold=True)
 
 
 def _data(mdl: pyo.ConcreteModel, name: str, *index) -> None:
@@ -302,11 +307,42 @@ def _data(mdl: pyo.ConcreteModel, name: str, *index) -> None:
     mdl.data_names.append(name)
 
 
-def _put(var, value: float) -> None:
-    value = float(value)
-    var.setlb(value)
-    var.setub(value)
-    var.set_value(value, skip_validation=True)
+def component_shape(comp) -> tuple[int, ...]:
+    """The shape of a component's values as arrays: () for a scalar, one axis per set
+    of its index (e.g. (W + 1, n) for x over J × N)."""
+    if not comp.is_indexed():
+        return ()
+    index = comp.index_set()
+    if index.dimen > 1:
+        return tuple(len(s) for s in index.subsets())
+    return (len(index),)
+
+
+def component_datas(comp) -> list:
+    """A component's data objects in the order of its index set (row-major)."""
+    return [comp[i] for i in comp.index_set()] if comp.is_indexed() else [comp]
+
+
+def write_values(mdl: pyo.ConcreteModel, values: dict[str, np.ndarray], hold: bool = False) -> None:
+    """Set the model's variables from arrays (:func:`component_shape`); ``hold``: also
+    hold them there by equal bounds (data)."""
+    for name, arr in values.items():
+        flat = np.asarray(arr, dtype=float).ravel()
+        for var, val in zip(component_datas(getattr(mdl, name)), flat, strict=True):
+            val = float(val)
+            if hold:
+                var.setlb(val)
+                var.setub(val)
+            var.set_value(val, skip_validation=True)
+
+
+def read_values(mdl: pyo.ConcreteModel) -> dict[str, np.ndarray]:
+    """The values of all the model's variables as arrays (NaN where unset)."""
+    out = {}
+    for comp in mdl.component_objects(pyo.Var, descend_into=False):
+        vals = [np.nan if v.value is None else v.value for v in component_datas(comp)]
+        out[comp.local_name] = np.array(vals, dtype=float).reshape(component_shape(comp))
+    return out
 
 
 def initialize(
@@ -316,22 +352,28 @@ def initialize(
     guess: Plan | None,
     cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> None:
-    """Set the initial point: a shifted previous plan, or a cold start.
+    """Set the model's variables to :func:`start_values`."""
+    write_values(mdl, start_values(st, data, guess, cold_temps))
+
+
+def start_values(
+    st: Structure,
+    data: StepData,
+    guess: Plan | None,
+    cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
+) -> dict[str, np.ndarray]:
+    """The starting point: a shifted previous plan, or a cold start (arrays by variable).
 
     The cold start holds the measured state over the window (or takes the node
     temperatures ``cold_temps(flows)``, W+1 × n, for its flows), flows at a tenth of
     their range above the minimum (the cubic fan power has zero slope at u = 0)
-    and the battery idle.
+    and the battery idle. Each value is put inside its variable's bounds.
     """
-    W, n, m = st.horizon_steps, len(data.x0), len(st.supply_air_temp_c)
+    W, m = st.horizon_steps, len(st.supply_air_temp_c)
     if guess is not None:
-        temps, flows = guess.temps_c, guess.flow_kg_s
-        temps = np.vstack([data.x0, temps[1:]])
-        soc = guess.soc
-        pb = guess.battery_power_kw
-        slack = guess.slack_k
-        grid = guess.grid_power_kw
-        curt = guess.pv_curtailed_kw
+        temps = np.vstack([data.x0, guess.temps_c[1:]])
+        flows, soc, pb = guess.flow_kg_s, guess.soc, guess.battery_power_kw
+        slack, grid, curt = guess.slack_k, guess.grid_power_kw, guess.pv_curtailed_kw
     else:
         flows = np.tile(st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s), (W, 1))
         temps = np.tile(data.x0, (W + 1, 1)) if cold_temps is None else cold_temps(flows)
@@ -340,79 +382,106 @@ def initialize(
         slack = np.zeros((W + 1, m))
         grid = None
         curt = np.zeros(W)
-    for j in range(W + 1):
-        for i in range(n):
-            mdl.x[j, i] = float(temps[j, i])
-    for k in range(W):
-        for z in range(m):
-            mdl.u[k, z] = float(np.clip(flows[k, z], st.flow_min_kg_s[z], st.flow_max_kg_s[z]))
-        mdl.pcurt[k] = max(0.0, float(curt[k]))
-    for j in range(1, W + 1):
-        for z in range(m):
-            mdl.s[j, z] = max(0.0, float(slack[j, z]))
+    out = {
+        "x": np.array(temps, dtype=float),
+        "u": np.clip(flows, st.flow_min_kg_s, st.flow_max_kg_s),
+        "pcurt": np.maximum(0.0, curt),
+        "s": np.maximum(0.0, slack[1:]),
+    }
     if st.battery is not None:
         bat = st.battery
-        mdl.soc[0] = float(data.soc0)  # the measured SOC (the constraint holds it there)
-        for j in range(1, W + 1):
-            mdl.soc[j] = float(np.clip(soc[j], bat.soc_min, bat.soc_max))
-        for k in range(W):
-            if bat.model == "paper":
-                mdl.pb[k] = float(np.clip(pb[k], -bat.discharge_max_kw, bat.charge_max_kw))
-            else:
-                mdl.pch[k] = float(np.clip(max(pb[k], 0.0), 0.0, bat.charge_max_kw))
-                mdl.pdis[k] = float(np.clip(max(-pb[k], 0.0), 0.0, bat.discharge_max_kw))
-    start_grid(mdl, st, data, grid)
+        # the measured SOC first (the constraint holds it there)
+        out["soc"] = np.concatenate([[data.soc0], np.clip(soc[1:], bat.soc_min, bat.soc_max)])
+        if bat.model == "paper":
+            out["pb"] = np.clip(pb, -bat.discharge_max_kw, bat.charge_max_kw)
+        else:
+            out["pch"] = np.clip(np.maximum(pb, 0.0), 0.0, bat.charge_max_kw)
+            out["pdis"] = np.clip(np.maximum(-pb, 0.0), 0.0, bat.discharge_max_kw)
+    if grid is None:
+        fan, chiller = hvac_powers(st, out["u"], out["x"], data.disturbances)
+        grid = net_power_kw(st, data, out, fan + chiller)
+    start_grid(st, data, out, grid)
+    return out
 
 
-def start_grid(
-    mdl: pyo.ConcreteModel, st: Structure, data: StepData, grid: np.ndarray | None = None
-) -> None:
-    """Start the grid power at ``grid`` or, without it, at the power balance of the
-    starting point (through the model's ``hvac`` expression); the peak from it."""
-    W = st.horizon_steps
-    for k in range(W):
-        mdl.pgrid[k] = (
-            max(0.0, float(grid[k])) if grid is not None else max(0.0, pyo.value(_net(mdl, k)))
-        )
+def start_grid(st: Structure, data: StepData, values: dict, grid: np.ndarray) -> None:
+    """Start the grid power at ``grid`` (clipped at 0) and the peak (demand charge) at
+    the highest billed grid power of the start, or the peak already metered."""
+    values["pgrid"] = np.maximum(0.0, np.asarray(grid, dtype=float))
     if st.demand_charge_per_kw > 0:
-        billed = [pyo.value(mdl.billed[k]) * pyo.value(mdl.pgrid[k]) for k in range(W)]
-        mdl.peak = max([float(data.peak_so_far_kw), *billed])
-
-
-def _net(mdl: pyo.ConcreteModel, k: int):
-    pb = mdl.pbat[k] if hasattr(mdl, "pbat") else 0.0
-    return mdl.hvac[k] + mdl.pload[k] + pb - mdl.pv[k] + mdl.pcurt[k]
-
-
-def extract_plan(mdl: pyo.ConcreteModel, st: Structure) -> Plan:
-    """Read the solution out of the model as arrays."""
-    W = st.horizon_steps
-    n, m = len(st.thermal.node_names), len(st.supply_air_temp_c)
-
-    def arr(comp, shape):
-        return np.array([pyo.value(comp[idx]) for idx in comp.index_set()], dtype=float).reshape(
-            shape
+        billed = np.ones(st.horizon_steps) if data.demand_billed is None else data.demand_billed
+        values["peak"] = np.asarray(
+            max(float(data.peak_so_far_kw), *(np.asarray(billed) * values["pgrid"]))
         )
 
-    temps = arr(mdl.x, (W + 1, n))
-    flows = arr(mdl.u, (W, m))
-    slack = np.vstack([np.zeros((1, m)), arr(mdl.s, (W, m))])
+
+def net_power_kw(st: Structure, data: StepData, values: dict, hvac_kw: np.ndarray) -> np.ndarray:
+    """The grid balance of a point: HVAC + load + battery − (PV − curtailed) [kW]."""
+    return hvac_kw + data.load_kw + battery_power_kw(st, values) - data.pv_kw + values["pcurt"]
+
+
+def battery_power_kw(st: Structure, values: dict) -> np.ndarray:
+    """Net battery power of a point (> 0 charging) [kW]; zeros without a battery."""
+    if st.battery is None:
+        return np.zeros(st.horizon_steps)
+    if st.battery.model == "paper":
+        return np.asarray(values["pb"], dtype=float)
+    return np.asarray(values["pch"], dtype=float) - np.asarray(values["pdis"], dtype=float)
+
+
+def hvac_powers(
+    st: Structure, flows: np.ndarray, temps: np.ndarray, disturbances: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The model's fan and chiller power of each step [kW] (the expressions ``fan`` and
+    ``chiller`` of :func:`build_model`) from flows (W × zones), node temperatures
+    ((W+1) × nodes; step k uses row k) and disturbances (W × 3)."""
+    flows = np.asarray(flows, dtype=float)
+    rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
+    fan = np.sum(st.fan_rated_power_w / 1000.0 * (flows / st.fan_rated_flow_kg_s) ** 3, axis=1)
+    dp = st.return_ratio
+    mixed = dp * rooms + (1.0 - dp) * np.asarray(disturbances)[:, T_OUT, None]
+    chiller = (
+        st.cp_air_j_per_kg_k
+        / st.cop
+        / 1000.0
+        * np.sum(flows * (mixed - st.supply_air_temp_c), axis=1)
+    )
+    return fan, chiller
+
+
+def nl_plan_powers(st: Structure, values: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Fan, chiller and HVAC power of a solution of :func:`build_model`."""
+    fan, chiller = hvac_powers(st, values["u"], values["x"], values["d"])
+    return fan, chiller, fan + chiller
+
+
+PlanPowers = Callable[[Structure, dict], tuple[np.ndarray, np.ndarray, np.ndarray]]
+
+
+def plan_from_values(
+    st: Structure,
+    values: dict[str, np.ndarray],
+    objective: float,
+    powers: PlanPowers = nl_plan_powers,
+) -> Plan:
+    """The plan of a solution given as arrays by variable (and data); ``powers`` gives
+    the model's fan, chiller and HVAC power of each step."""
+    W, m = st.horizon_steps, len(st.supply_air_temp_c)
+    fan, chiller, hvac = powers(st, values)
     if st.battery is not None:
-        soc = arr(mdl.soc, (W + 1,))
-        pb = np.array([pyo.value(mdl.pbat[k]) for k in range(W)])
+        soc = np.array(values["soc"], dtype=float)
     else:
         soc = np.full(W + 1, np.nan)
-        pb = np.zeros(W)
     return Plan(
-        temps_c=temps,
+        temps_c=np.array(values["x"], dtype=float),
         soc=soc,
-        flow_kg_s=flows,
-        battery_power_kw=pb,
-        fan_power_kw=np.array([pyo.value(mdl.fan[k]) for k in range(W)]),
-        chiller_power_kw=np.array([pyo.value(mdl.chiller[k]) for k in range(W)]),
-        hvac_power_kw=np.array([pyo.value(mdl.hvac[k]) for k in range(W)]),
-        grid_power_kw=arr(mdl.pgrid, (W,)),
-        pv_curtailed_kw=arr(mdl.pcurt, (W,)),
-        slack_k=slack,
-        objective=float(pyo.value(mdl.objective)),
+        flow_kg_s=np.array(values["u"], dtype=float),
+        battery_power_kw=battery_power_kw(st, values).copy(),
+        fan_power_kw=fan,
+        chiller_power_kw=chiller,
+        hvac_power_kw=hvac,
+        grid_power_kw=np.array(values["pgrid"], dtype=float),
+        pv_curtailed_kw=np.array(values["pcurt"], dtype=float),
+        slack_k=np.vstack([np.zeros((1, m)), values["s"]]),
+        objective=float(objective),
     )

@@ -22,16 +22,24 @@ from __future__ import annotations
 import logging
 import sys
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
 import pyomo.environ as pyo
 from pyomo.common.collections import ComponentSet
-from pyomo.contrib.pynumero.interfaces.cyipopt_interface import CyIpoptNLP
 from pyomo.opt import TerminationCondition
 
 from hvacsim.errors import SolverUnavailableError
+from hvacsim.mpc import model
+
+try:
+    import cyipopt
+
+    _ProblemBase = cyipopt.Problem
+except ImportError:  # IpoptSolver("cyipopt") says so when it is asked for
+    cyipopt = None
+    _ProblemBase = object
 
 log = logging.getLogger(__name__)
 logging.getLogger("cyipopt").setLevel(logging.WARNING)  # it logs a line per problem at INFO
@@ -108,6 +116,10 @@ class SolveResult:
     wall_time_s: float
     ipopt_time_s: float | None = None
     retried_cold: bool = False  # a warm-started solve failed and was solved again cold
+    # a usable solve's point, by variable (arrays shaped as hvacsim.mpc.model.component_shape;
+    # variables outside the NLP keep their given value), and its objective value
+    values: dict[str, np.ndarray] | None = None
+    objective: float | None = None
 
     @property
     def usable(self) -> bool:
@@ -143,23 +155,44 @@ class IpoptSolver:
         else:
             raise SolverUnavailableError(f"unknown solver {name!r}; use cyipopt or ipopt")
 
-    def solve(self, mdl: pyo.ConcreteModel) -> SolveResult:
-        """Solve from the model's current values; load the solution if it is usable."""
+    def solve(
+        self,
+        mdl: pyo.ConcreteModel,
+        data: dict[str, np.ndarray] | None = None,
+        start: dict[str, np.ndarray] | None = None,
+    ) -> SolveResult:
+        """Solve the model and return the solution if it is usable.
+
+        Without ``data`` and ``start``: from the model's current values and data bounds,
+        and the solution is loaded into the model. With them (arrays by variable name,
+        see :func:`hvacsim.mpc.model.write_values`): the data variables are held at
+        ``data`` and the solve starts from ``start``; on a reused NLP these go straight
+        into its vectors and the Pyomo model's values are left as they were.
+        """
         t0 = time.perf_counter()
         try:
+            session = None
+            if self.name == "cyipopt" and self._reusable(mdl):
+                session = self._session(mdl)
+            elif data is not None or start is not None:
+                model.write_values(mdl, data or {}, hold=True)
+                model.write_values(mdl, start or {})
+                data = start = None
             if self.name != "cyipopt":
                 return self._solve_executable(mdl)
-            session = self._session(mdl)
+            if session is None:
+                session = NlpSession(mdl)
             if not (self.warm_duals and session.duals is not None):
-                return session.solve(self.options)
-            warm = session.solve({**self.options, **self.warm_options}, warm_duals=True)
+                return session.solve(self.options, data, start)
+            warm_opts = {**self.options, **self.warm_options}
+            warm = session.solve(warm_opts, data, start, warm_duals=True)
             if warm.usable:
                 return warm
             # the warm start failed: solve again from the same primal point, cold
             log.warning("warm-started solve ended %s; solving again cold", warm.status)
-            cold = session.solve(self.options)
-            return SolveResult(
-                status=cold.status,
+            cold = session.solve(self.options, data, start)
+            return replace(
+                cold,
                 message=f"{cold.message} (after a warm-started solve ended {warm.status})",
                 iterations=(cold.iterations or 0) + (warm.iterations or 0),
                 wall_time_s=cold.wall_time_s + warm.wall_time_s,
@@ -179,13 +212,14 @@ class IpoptSolver:
 
     def set_warm_state(self, mdl: pyo.ConcreteModel, duals: tuple[np.ndarray, ...]) -> None:
         """Restore multipliers saved by :meth:`warm_state` (a resumed run)."""
-        if self.name == "cyipopt" and self.reuse_nlp and hasattr(mdl, "data_names"):
+        if self.name == "cyipopt" and self._reusable(mdl):
             self._session(mdl).duals = tuple(np.asarray(d, dtype=float) for d in duals)
 
+    def _reusable(self, mdl: pyo.ConcreteModel) -> bool:
+        return self.reuse_nlp and hasattr(mdl, "data_names")
+
     def _session(self, mdl: pyo.ConcreteModel) -> NlpSession:
-        reusable = self.reuse_nlp and hasattr(mdl, "data_names")
-        if not reusable:
-            return NlpSession(mdl)
+        """The model's NLP, built at its first solve and kept with it."""
         session = getattr(mdl, "_hvacsim_nlp_session", None)
         if session is None:
             session = NlpSession(mdl)
@@ -206,55 +240,85 @@ class IpoptSolver:
             status = "acceptable"
         else:
             status = str(tc)
-        if status in USABLE:
-            mdl.solutions.load_from(results)
-        return SolveResult(status, message, None, wall)
+        if status not in USABLE:
+            return SolveResult(status, message, None, wall)
+        mdl.solutions.load_from(results)
+        return SolveResult(
+            status, message, None, wall, values=model.read_values(mdl), objective=_objective(mdl)
+        )
 
 
 class NlpSession:
     """A model's NLP as PyNumero sees it, with cyipopt to solve it.
 
     Data that the model declares in ``mdl.data_names`` are variables held by equal
-    bounds; :meth:`solve` reads their current bounds from the Pyomo model, so the NLP
-    stays valid across solves while only those bounds change.
+    bounds, so the NLP stays valid across solves while only those bounds change: a
+    solve either takes them (and the starting point) as arrays by variable, written
+    straight into the NLP's vectors, or reads them from the Pyomo model.
     """
 
     def __init__(self, mdl: pyo.ConcreteModel) -> None:
         from pyomo.contrib.pynumero.interfaces.pyomo_nlp import PyomoNLP
 
+        self.mdl = mdl
         self.nlp = PyomoNLP(mdl, nl_file_options=NL_OPTIONS)
+        self.callbacks = _Callbacks(self.nlp)
         self.variables = self.nlp.get_pyomo_variables()
         self.lb = self.nlp.primals_lb().copy()
         self.ub = self.nlp.primals_ub().copy()
-        # data that no constraint uses (e.g. irradiance in a building without solar
-        # apertures) are not in the NLP at all
+        self.x = self.nlp.init_primals().copy()
+        # each variable component's NLP positions, in the order of its index set; -1:
+        # not in the NLP (e.g. irradiance data in a building without solar apertures)
+        where = {id(v): p for p, v in enumerate(self.variables)}
+        self.shapes: dict[str, tuple[int, ...]] = {}
+        self.positions: dict[str, np.ndarray] = {}
+        for comp in mdl.component_objects(pyo.Var, descend_into=False):
+            name = comp.local_name
+            self.shapes[name] = model.component_shape(comp)
+            datas = model.component_datas(comp)
+            self.positions[name] = np.array([where.get(id(v), -1) for v in datas], dtype=int)
         in_nlp = ComponentSet(self.variables)
-        data = [
+        self.data_vars = [
             v
             for name in getattr(mdl, "data_names", [])
-            for v in getattr(mdl, name).values()
+            for v in model.component_datas(getattr(mdl, name))
             if v in in_nlp
         ]
-        self.data_vars = data
-        self.data_idx = np.asarray(self.nlp.get_primal_indices(data), dtype=int)
+        self.data_idx = np.asarray(self.nlp.get_primal_indices(self.data_vars), dtype=int)
         timed = getattr(mdl, "time_first_index", set())
         self.var_shift = _shift_map(self.variables, timed)
         self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
 
-    def solve(self, options: dict, warm_duals: bool = False) -> SolveResult:
-        """Solve from the Pyomo model's current values.
+    def solve(
+        self,
+        options: dict,
+        data: dict[str, np.ndarray] | None = None,
+        start: dict[str, np.ndarray] | None = None,
+        warm_duals: bool = False,
+    ) -> SolveResult:
+        """Solve from ``start`` with the data held at ``data`` or, with neither, from the
+        Pyomo model's current values and data bounds (then the solution is loaded back).
 
         warm_duals: also start from the last usable solve's multipliers, shifted one
         step forward in time (needs ``mdl.time_first_index``), with Ipopt's
         warm_start_init_point.
         """
         t0 = time.perf_counter()
-        if len(self.data_idx):
-            self.lb[self.data_idx] = [v.lb for v in self.data_vars]
-            self.ub[self.data_idx] = [v.ub for v in self.data_vars]
-        x0 = np.array([v.value if v.value is not None else 0.0 for v in self.variables])
-        problem = _Problem(self.nlp, self.lb, self.ub, x0)
+        from_model = data is None and start is None
+        if from_model:
+            if len(self.data_idx):
+                self.lb[self.data_idx] = [v.lb for v in self.data_vars]
+                self.ub[self.data_idx] = [v.ub for v in self.data_vars]
+            x0 = np.array([v.value if v.value is not None else 0.0 for v in self.variables])
+        else:
+            x0 = self.x.copy()
+            for name, arr in (start or {}).items():
+                self._put(x0, name, arr)
+            for name, arr in (data or {}).items():
+                for vec in (x0, self.lb, self.ub):
+                    self._put(vec, name, arr)
+        problem = _Problem(self.callbacks, self.lb, self.ub)
         for key, value in options.items():
             problem.add_option(key, value)
         problem.add_option("print_level", int(options.get("print_level", 0)))
@@ -275,21 +339,54 @@ class NlpSession:
         message = info["status_msg"]
         if isinstance(message, bytes):
             message = message.decode(errors="replace")
+        values = objective = None
         if status in USABLE:
-            for v, val in zip(self.variables, x, strict=True):
-                v.set_value(float(val), skip_validation=True)
+            self.x = np.asarray(x, dtype=float).copy()
             self.duals = (
                 np.asarray(info["mult_g"]).copy(),
                 np.asarray(info["mult_x_L"]).copy(),
                 np.asarray(info["mult_x_U"]).copy(),
             )
+            objective = float(info["obj_val"])
+            if from_model:
+                for v, val in zip(self.variables, self.x, strict=True):
+                    v.set_value(float(val), skip_validation=True)
+                values = model.read_values(self.mdl)
+            else:
+                values = self._values(self.x, {**(start or {}), **(data or {})})
         return SolveResult(
             status=status,
             message=str(message),
             iterations=problem.iterations,
             wall_time_s=time.perf_counter() - t0,
             ipopt_time_s=max(0.0, wall_solve - problem.callback_time_s),
+            values=values,
+            objective=objective,
         )
+
+    def _put(self, vec: np.ndarray, name: str, arr) -> None:
+        pos = self.positions[name]
+        flat = np.broadcast_to(np.asarray(arr, dtype=float), self.shapes[name]).ravel()
+        inside = pos >= 0
+        vec[pos[inside]] = flat[inside]
+
+    def _values(self, x: np.ndarray, given: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """The point ``x`` by variable; variables outside the NLP keep their ``given``
+        value (NaN without one)."""
+        out = {}
+        for name, pos in self.positions.items():
+            vals = x[np.maximum(pos, 0)]
+            if (pos < 0).any():
+                keep = np.broadcast_to(
+                    np.asarray(given.get(name, np.nan), dtype=float), self.shapes[name]
+                ).ravel()
+                vals = np.where(pos >= 0, vals, keep)
+            out[name] = vals.reshape(self.shapes[name])
+        return out
+
+
+def _objective(mdl: pyo.ConcreteModel) -> float:
+    return float(pyo.value(next(mdl.component_data_objects(pyo.Objective, active=True))))
 
 
 def _shift_map(components: list, timed: set[str]) -> np.ndarray:
@@ -315,23 +412,105 @@ def _shift_map(components: list, timed: set[str]) -> np.ndarray:
     return out
 
 
-class _Problem(CyIpoptNLP):
-    """CyIpoptNLP with the bounds and initial point of this solve, timing its callbacks."""
+class _Callbacks:
+    """The NLP's functions for Ipopt, evaluated by the AMPL solver library directly.
 
-    def __init__(self, nlp, lb: np.ndarray, ub: np.ndarray, x0: np.ndarray) -> None:
-        self._lb, self._ub, self._x0 = lb, ub, x0
+    They give what PyNumero's ``CyIpoptNLP`` gives for the same NLP (constraints as
+    g(x) − rhs with the equalities' right-hand side moved to the left, the lower
+    triangle of the Hessian of the Lagrangian), without building its sparse matrices
+    or its problem object at every solve: the structures are read once here. As in
+    PyNumero, values are cached per point, and the Hessian is evaluated only after the
+    objective and constraints at the same point (the library reuses their sweep).
+    tests/unit/test_solver.py compares every function with PyNumero's at random points.
+    """
+
+    def __init__(self, nlp) -> None:
+        self._error = cyipopt.CyIpoptEvaluationError
+        self.asl = nlp._asl  # PyNumero's AmplInterface of this NLP (pyomo is pinned)
+        self.n, self.m = nlp.n_primals(), nlp.n_constraints()
+        self.cl = nlp.constraints_lb().copy()
+        self.cu = nlp.constraints_ub().copy()
+        gl, gu = np.zeros(self.m), np.zeros(self.m)
+        self.asl.get_g_lower_bounds(gl)
+        self.asl.get_g_upper_bounds(gu)
+        self.rhs = np.where(gl == gu, gu, 0.0)
+        jac = nlp.evaluate_jacobian()
+        self.jac_structure = (np.asarray(jac.row), np.asarray(jac.col))
+        nh = self.asl.get_nnz_hessian_lag()
+        hr, hc = np.zeros(nh, dtype=np.intc), np.zeros(nh, dtype=np.intc)
+        self.asl.struct_hes_lag(hr, hc)
+        hr, hc = hr - 1, hc - 1
+        self.hess_structure = (np.maximum(hr, hc), np.minimum(hr, hc))
+        self._g = np.zeros(self.m)
+        self._jac = np.zeros(len(jac.data))
+        self._grad = np.zeros(self.n)
+        self._hess = np.zeros(nh)
+        self._x = np.full(self.n, np.nan)
+        self._have: dict[str, object] = {}
+
+    def _at(self, x: np.ndarray) -> None:
+        if not np.array_equal(x, self._x):
+            self._x = np.array(x, dtype=float)
+            self._have = {}
+
+    def _eval(self, what: str, fn):
+        if what not in self._have:
+            try:
+                self._have[what] = fn()
+            except Exception as exc:  # PyNumeroEvaluationError: Ipopt backtracks
+                raise self._error(f"error in the evaluation of the {what}: {exc}") from None
+        return self._have[what]
+
+    def objective(self, x):
+        self._at(x)
+        return self._eval("objective", lambda: self.asl.eval_f(self._x))
+
+    def gradient(self, x):
+        self._at(x)
+        self._eval("gradient", lambda: self.asl.eval_deriv_f(self._x, self._grad))
+        return self._grad.copy()
+
+    def constraints(self, x):
+        self._at(x)
+
+        def g():
+            self.asl.eval_g(self._x, self._g)
+            self._g -= self.rhs
+
+        self._eval("constraints", g)
+        return self._g.copy()
+
+    def jacobian(self, x):
+        self._at(x)
+        self._eval("jacobian", lambda: self.asl.eval_jac_g(self._x, self._jac))
+        return self._jac.copy()
+
+    def hessian(self, x, y, obj_factor):
+        self.objective(x)
+        self.constraints(x)
+        y = np.asarray(y, dtype=float)
+        try:
+            self.asl.eval_hes_lag(self._x, y, self._hess, obj_factor=float(obj_factor))
+        except Exception as exc:
+            raise self._error(f"error in the evaluation of the Hessian: {exc}") from None
+        return self._hess.copy()
+
+
+class _Problem(_ProblemBase):
+    """One Ipopt run over an NLP's :class:`_Callbacks` with this solve's bounds, timing
+    the callbacks (``callback_time_s``) and counting the iterations."""
+
+    def __init__(self, cb: _Callbacks, lb: np.ndarray, ub: np.ndarray) -> None:
+        self.cb = cb
         self.iterations = 0
         self.callback_time_s = 0.0
-        super().__init__(nlp)
+        super().__init__(n=cb.n, m=cb.m, lb=lb, ub=ub, cl=cb.cl, cu=cb.cu)
 
-    def x_lb(self):
-        return self._lb
+    def jacobianstructure(self):
+        return self.cb.jac_structure
 
-    def x_ub(self):
-        return self._ub
-
-    def x_init(self):
-        return self._x0
+    def hessianstructure(self):
+        return self.cb.hess_structure
 
     def intermediate(self, alg_mod, iter_count, *args):
         self.iterations = int(iter_count)
@@ -340,21 +519,21 @@ class _Problem(CyIpoptNLP):
     def _timed(self, method, *args):
         t = time.perf_counter()
         try:
-            return method(self, *args)
+            return method(*args)
         finally:
             self.callback_time_s += time.perf_counter() - t
 
     def objective(self, x):
-        return self._timed(CyIpoptNLP.objective, x)
+        return self._timed(self.cb.objective, x)
 
     def gradient(self, x):
-        return self._timed(CyIpoptNLP.gradient, x)
+        return self._timed(self.cb.gradient, x)
 
     def constraints(self, x):
-        return self._timed(CyIpoptNLP.constraints, x)
+        return self._timed(self.cb.constraints, x)
 
     def jacobian(self, x):
-        return self._timed(CyIpoptNLP.jacobian, x)
+        return self._timed(self.cb.jacobian, x)
 
     def hessian(self, x, y, obj_factor):
-        return self._timed(CyIpoptNLP.hessian, x, y, obj_factor)
+        return self._timed(self.cb.hessian, x, y, obj_factor)

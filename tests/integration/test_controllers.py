@@ -344,12 +344,12 @@ class FailingAt(IpoptSolver):
         super().__init__("cyipopt", {"tol": 1e-8})
         self.fail_at, self.calls = fail_at, 0
 
-    def solve(self, mdl):
+    def solve(self, mdl, data=None, start=None):
         n = self.calls
         self.calls += 1
         if n in self.fail_at:
             return SolveResult("maxIterations", "injected", 3, 0.0)
-        return super().solve(mdl)
+        return super().solve(mdl, data, start)
 
 
 def test_linear_mpc_falls_back_like_the_nl_empc(scenarios_dir):

@@ -24,14 +24,14 @@ class FailingAt(IpoptSolver):
         super().__init__("cyipopt", {"tol": 1e-8})
         self.fail_at, self.raise_instead, self.calls = fail_at, raise_instead, 0
 
-    def solve(self, mdl):
+    def solve(self, mdl, data=None, start=None):
         n = self.calls
         self.calls += 1
         if n in self.fail_at:
             if self.raise_instead:
                 return super().solve(_Raiser())
             return SolveResult("maxIterations", "injected", 3, 0.0)
-        return super().solve(mdl)
+        return super().solve(mdl, data, start)
 
 
 class _Raiser:
@@ -237,17 +237,17 @@ def test_a_poisoned_initial_point_falls_back(scenarios_dir, monkeypatch):
     starts from the same point and fails too, and the step follows the shifted plan."""
     from hvacsim.mpc import model as mpc_model
 
-    real = mpc_model.initialize
+    real = mpc_model.start_values
     calls = {"n": 0}
 
-    def poisoned(mdl, st, data, guess):
-        real(mdl, st, data, guess)
+    def poisoned(st, data, guess, *args):
+        out = real(st, data, guess, *args)
         calls["n"] += 1
         if calls["n"] == 3:
-            for k in range(st.horizon_steps):
-                mdl.u[k, 0].set_value(float("nan"), skip_validation=True)
+            out["u"][:, 0] = np.nan
+        return out
 
-    monkeypatch.setattr(mpc_model, "initialize", poisoned)
+    monkeypatch.setattr(mpc_model, "start_values", poisoned)
     sc = load_scenario(scenarios_dir / "smoke.yaml", SHORT)
     loop = ClosedLoop(sc)
     recs = [loop.advance() for _ in range(sc.time.n_steps)]

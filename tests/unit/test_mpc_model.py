@@ -62,6 +62,104 @@ def test_reused_nlp_sees_new_data(problem, scenarios_dir):
     for solver in (reuse, fresh):
         mpc_model.load_data(mdl, st, changed)
         mpc_model.initialize(mdl, st, changed, None)
-        assert solver.solve(mdl).status == "optimal"
-        results.append(mpc_model.extract_plan(mdl, st).objective)
+        res = solver.solve(mdl)
+        assert res.status == "optimal"
+        results.append(res.objective)
     assert results[0] == pytest.approx(results[1], rel=1e-6, abs=1e-9)
+
+
+def _solved(st, data, mdl):
+    """Solve ``mdl`` from the Pyomo model's values (the solution is loaded into it)."""
+    mpc_model.load_data(mdl, st, data)
+    mpc_model.initialize(mdl, st, data, None)
+    res = IpoptSolver(reuse_nlp=False).solve(mdl)
+    assert res.status == "optimal"
+    return res
+
+
+def _pyomo_powers(mdl, W):
+    import pyomo.environ as pyo
+
+    return tuple(
+        np.array([pyo.value(getattr(mdl, name)[k]) for k in range(W)])
+        for name in ("fan", "chiller", "hvac")
+    )
+
+
+def test_plan_from_values_matches_the_models_own_expressions(problem):
+    """The plan's powers computed with numpy equal Pyomo's evaluation of the model's
+    ``fan``, ``chiller`` and ``hvac`` expressions at the solution, and the objective
+    Ipopt reports equals the model's objective there."""
+    import pyomo.environ as pyo
+
+    st, data, _ = problem
+    mdl = mpc_model.build_model(st)
+    res = _solved(st, data, mdl)
+    plan = mpc_model.plan_from_values(st, mpc_model.read_values(mdl), res.objective)
+    fan, chiller, hvac = _pyomo_powers(mdl, st.horizon_steps)
+    np.testing.assert_allclose(plan.fan_power_kw, fan, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(plan.chiller_power_kw, chiller, rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(plan.hvac_power_kw, hvac, rtol=1e-12, atol=1e-14)
+    assert res.objective == pytest.approx(pyo.value(mdl.objective), rel=1e-12)
+    grid = np.array([pyo.value(mdl.pgrid[k]) for k in range(st.horizon_steps)])
+    np.testing.assert_array_equal(plan.grid_power_kw, grid)
+
+
+def test_linear_plan_powers_match_the_linear_models_expressions(problem):
+    from hvacsim.mpc import linear_model as lin
+
+    st, data, _ = problem
+    m = len(st.supply_air_temp_c)
+    point = lin.OperatingPoint(0.5 * (st.flow_min_kg_s + st.flow_max_kg_s), np.full(m, 23.0), 30.0)
+    lm = lin.linearise(st, point)
+    mdl = lin.build_model(st, lm)
+    mpc_model.load_data(mdl, st, data)
+    lin.initialize(mdl, st, lm, data, None)
+    res = IpoptSolver(reuse_nlp=False).solve(mdl)
+    assert res.status == "optimal"
+    plan = mpc_model.plan_from_values(
+        st, mpc_model.read_values(mdl), res.objective, lin.plan_powers(lm)
+    )
+    for got, want in zip(
+        (plan.fan_power_kw, plan.chiller_power_kw, plan.hvac_power_kw),
+        _pyomo_powers(mdl, st.horizon_steps),
+        strict=True,
+    ):
+        np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)
+
+
+def test_start_values_respect_bounds_and_balance_the_grid(problem):
+    """A cold start lies within every variable's bounds, and its grid power is the
+    power balance of its flows (clipped at 0), as the grid_balance constraint reads it."""
+    import pyomo.environ as pyo
+
+    st, data, _ = problem
+    mdl = mpc_model.build_model(st)
+    mpc_model.load_data(mdl, st, data)
+    mpc_model.initialize(mdl, st, data, None)
+    for v in mdl.component_data_objects(pyo.Var):
+        if v.lb is not None:
+            assert v.value >= v.lb - 1e-12, v.name
+        if v.ub is not None:
+            assert v.value <= v.ub + 1e-12, v.name
+    for k in range(st.horizon_steps):
+        body = pyo.value(mdl.grid_balance[k].body)  # pgrid − (hvac + load + pbat − pv + pcurt)
+        net = pyo.value(mdl.pgrid[k]) - body
+        assert pyo.value(mdl.pgrid[k]) == pytest.approx(max(0.0, net), abs=1e-12)
+
+
+def test_array_path_equals_the_pyomo_path(problem):
+    """Data and start given as arrays to a reused NLP give the same solution as the
+    same values written into the Pyomo model and solved from a freshly built NLP."""
+    st, data, _ = problem
+    arrays = IpoptSolver(reuse_nlp=True).solve(
+        mpc_model.build_model(st),
+        mpc_model.data_values(st, data),
+        mpc_model.start_values(st, data, None),
+    )
+    mdl = mpc_model.build_model(st)
+    pyomo = _solved(st, data, mdl)
+    assert arrays.status == pyomo.status == "optimal"
+    assert arrays.objective == pyomo.objective
+    for name, want in mpc_model.read_values(mdl).items():
+        np.testing.assert_array_equal(arrays.values[name], want, err_msg=name)

@@ -1,0 +1,82 @@
+"""Ipopt's callbacks evaluated through the AMPL solver library directly give what
+PyNumero's own cyipopt interface gives for the same NLP."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from pyomo.contrib.pynumero.interfaces.cyipopt_interface import CyIpoptNLP
+from pyomo.contrib.pynumero.interfaces.pyomo_nlp import PyomoNLP
+from scipy.sparse import coo_matrix
+
+from hvacsim.mpc import model as mpc_model
+from hvacsim.mpc.solver import NL_OPTIONS, _Callbacks, ensure_pynumero
+from hvacsim.scenario import load_scenario
+from hvacsim.simulate import ClosedLoop
+
+
+def _small_model():
+    """Equalities with a right-hand side other than 0, ranged and one-sided inequalities."""
+    import pyomo.environ as pyo
+
+    m = pyo.ConcreteModel()
+    m.x = pyo.Var(range(3), initialize=lambda _, i: 0.5 + i, bounds=(-5, 5))
+    m.e1 = pyo.Constraint(expr=m.x[0] + 2 * m.x[1] == 1.5)
+    m.e2 = pyo.Constraint(expr=m.x[0] * m.x[2] == -0.7)
+    m.r = pyo.Constraint(expr=pyo.inequality(-1.0, m.x[1] ** 2 - m.x[2], 4.0))
+    m.i = pyo.Constraint(expr=m.x[0] ** 3 >= 0.2)
+    m.o = pyo.Objective(expr=(m.x[0] - 2) ** 2 + m.x[1] * m.x[2] + pyo.exp(0.3 * m.x[2]))
+    return m
+
+
+@pytest.fixture(scope="module", params=["small", "smoke.yaml", "paper-occupancy-2.yaml"])
+def nlp(request, scenarios_dir):
+    ensure_pynumero()
+    if request.param == "small":
+        return PyomoNLP(_small_model(), nl_file_options=NL_OPTIONS)
+    sc = load_scenario(scenarios_dir / request.param, ["controller.horizon=2h"])
+    loop = ClosedLoop(sc)
+    st, data = loop.structure, loop.forecast()
+    mdl = mpc_model.build_model(st)
+    mpc_model.load_data(mdl, st, data)
+    mpc_model.initialize(mdl, st, data, None)
+    return PyomoNLP(mdl, nl_file_options=NL_OPTIONS)
+
+
+def _dense(structure, values, shape):
+    rows, cols = structure
+    return coo_matrix((values, (rows, cols)), shape=shape).toarray()
+
+
+def test_callbacks_equal_pynumeros(nlp):
+    ours, ref = _Callbacks(nlp), CyIpoptNLP(nlp)
+    n, m = nlp.n_primals(), nlp.n_constraints()
+    np.testing.assert_array_equal(ours.cl, ref.g_lb())
+    np.testing.assert_array_equal(ours.cu, ref.g_ub())
+    rng = np.random.default_rng(11)
+    x0 = nlp.init_primals().copy()
+    for _ in range(4):
+        x = x0 + rng.normal(0.0, 0.3, n)
+        y = rng.normal(0.0, 2.0, m)
+        of = float(rng.uniform(0.5, 2.0))
+        # the Hessian first at a new point: it must evaluate f and g there itself
+        h_ours = _dense(ours.hess_structure, ours.hessian(x, y, of), (n, n))
+        h_ref = _dense(ref.hessianstructure(), ref.hessian(x, y, of), (n, n))
+        np.testing.assert_allclose(h_ours, h_ref, rtol=1e-13, atol=1e-13)
+        assert np.all(np.tril(h_ours) == h_ours), "Ipopt takes the lower triangle"
+        assert ours.objective(x) == pytest.approx(ref.objective(x), rel=1e-14, abs=1e-14)
+        np.testing.assert_allclose(ours.gradient(x), ref.gradient(x), rtol=1e-14, atol=1e-14)
+        np.testing.assert_allclose(ours.constraints(x), ref.constraints(x), rtol=1e-13, atol=1e-12)
+        j_ours = _dense(ours.jac_structure, ours.jacobian(x), (m, n))
+        j_ref = _dense(ref.jacobianstructure(), ref.jacobian(x), (m, n))
+        np.testing.assert_allclose(j_ours, j_ref, rtol=1e-14, atol=1e-14)
+
+
+def test_callbacks_do_not_hand_out_their_buffers(nlp):
+    """Ipopt may keep what a callback returned; a later evaluation must not change it."""
+    cb = _Callbacks(nlp)
+    x = nlp.init_primals().copy()
+    g1 = cb.constraints(x)
+    before = g1.copy()
+    cb.constraints(x + 0.1)
+    np.testing.assert_array_equal(g1, before)
