@@ -673,13 +673,26 @@ class ForecastErrorConfig(_Model):
 class SolverConfig(_Model):
     name: Literal["cyipopt", "ipopt"] = Field("cyipopt", description="Pyomo solver interface")
     options: dict[str, float | int | str] = Field(
-        default_factory=lambda: {"tol": 1e-8}, description="Ipopt options"
+        default_factory=lambda: {"tol": 1e-8},
+        description="Ipopt options (yes/no options may be written as YAML booleans); "
+        "hvacsim sets mumps_pivot_order: 0 (AMD ordering) unless given here",
     )
     reuse_nlp: bool = Field(
         True,
         description="cyipopt only: build the solver's view of the model once per run and "
         "update its data in place each step (false: Pyomo writes the model out every solve)",
     )
+
+    @field_validator("options", "warm_options", mode="before")
+    @classmethod
+    def _yes_no(cls, value):
+        """Ipopt's yes/no options: YAML reads an unquoted ``yes`` as true."""
+        if isinstance(value, dict):
+            return {
+                k: ("yes" if v else "no") if isinstance(v, bool) else v for k, v in value.items()
+            }
+        return value
+
     warm_options: dict[str, float | int | str] | None = Field(
         None,
         description="cyipopt only: Ipopt options added to a solve that starts from the last "

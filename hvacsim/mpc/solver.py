@@ -54,6 +54,12 @@ NL_OPTIONS = {"export_defined_variables": False}
 # (12 h, W = 96): 40 -> 6 iterations per step (median), same optima (controls within
 # 1e-6 when both start from the same problem).
 WARM_OPTIONS = {"mu_init": 1e-8, "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9}
+# Ipopt options under the configured ones. MUMPS' fill-reducing ordering: AMD (0) instead
+# of Ipopt's automatic choice (7). Measured with Ipopt's own time per warm step (median),
+# the automatic choice and AMD alternated in one session: paper day (W = 96, 3 runs each)
+# 48.7-63.8 ms -> 42.2-45.9 ms; 4 zones, W = 192: 411 -> 337 ms; 16 zones, W = 48:
+# 1741 -> 1273 ms; the same iterations and objectives in every case.
+BASE_OPTIONS = {"mumps_pivot_order": 0}
 
 # Ipopt's ApplicationReturnStatus codes, named as Pyomo's termination conditions
 _IPOPT_STATUS = {
@@ -137,7 +143,7 @@ class IpoptSolver:
         warm_options: dict | None = None,
     ) -> None:
         self.name = name
-        self.options = dict(options or {})
+        self.options = {**BASE_OPTIONS, **(options or {})}
         self.reuse_nlp = reuse_nlp
         # options added to a solve that starts from shifted multipliers (see warm_duals)
         self.warm_options = dict(WARM_OPTIONS if warm_options is None else warm_options)

@@ -429,3 +429,13 @@ def test_required_key_missing(tmp_path):
     del data["building"]["hvac_power_max_kw"]
     err, _ = dump_and_load_error(tmp_path, data)
     check(err, "building.hvac_power_max_kw", "required key is missing")
+
+
+def test_ipopt_yes_no_options_may_be_yaml_booleans(scenarios_dir):
+    """`timing_statistics: yes` reads as a YAML boolean; Ipopt wants the string."""
+    sc = load_scenario(
+        scenarios_dir / "smoke.yaml",
+        ["controller.solver.options.timing_statistics=yes", "controller.solver.options.tol=1e-7"],
+    )
+    assert sc.controller.solver.options["timing_statistics"] == "yes"
+    assert sc.controller.solver.options["tol"] == 1e-7
