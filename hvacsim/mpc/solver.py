@@ -51,9 +51,12 @@ NL_OPTIONS = {"export_defined_variables": False}
 # A warm start from the last solution shifted by one step is close to optimal with
 # complementarity near the last solve's final barrier parameter, so the barrier starts
 # there and the point is barely pushed off its bounds. Measured on paper-occupancy-2
-# (12 h, W = 96): 40 -> 6 iterations per step (median), same optima (controls within
-# 1e-6 when both start from the same problem).
-WARM_OPTIONS = {"mu_init": 1e-8, "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9}
+# (12 h, W = 96): 40 -> 6 iterations per step (median) with mu_init 1e-8, same optima
+# (controls within 1e-6 when both start from the same problem). mu_init 1e-9, the final
+# barrier parameter of a solve to tol 1e-8, then took the whole paper day from 900 to
+# 668 iterations (median 6.5 -> 5); its closed loop stayed within 1.7e-4 kW of battery
+# power, 6e-8 kg/s of flow and 4e-7 K of the 1e-8 run (1e-10: 703 iterations).
+WARM_OPTIONS = {"mu_init": 1e-9, "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9}
 # Ipopt options under the configured ones. MUMPS' fill-reducing ordering: AMD (0) instead
 # of Ipopt's automatic choice (7). Measured with Ipopt's own time per warm step (median),
 # the automatic choice and AMD alternated in one session: paper day (W = 96, 3 runs each)
