@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from hvacsim.controllers import prediction_structure
 from hvacsim.profiles import DISTURBANCE_COLUMNS
 from hvacsim.scenario import Scenario
 from hvacsim.simulate import ClosedLoop
@@ -30,7 +31,7 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         loop.advance()
     data = loop.forecast()
     decision = loop.controller.step(loop.state, data)
-    st = loop.structure
+    st = prediction_structure(scenario, loop.structure)  # A, B, E as the MPC predicts
     th = st.thermal
     bat = st.battery
     return {
@@ -38,6 +39,7 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         "step": step,
         "time": loop.profiles.index[step].isoformat(),
         "dt_s": th.dt_s,
+        "prune_below": scenario.controller.prune_below,
         "horizon_steps": data.horizon_steps,
         "node_names": list(th.node_names),
         "zone_names": list(th.zone_names),

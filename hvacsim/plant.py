@@ -53,7 +53,8 @@ class Meter:
 
 
 class Plant:
-    """Discrete-time building (the same ZOH model as the controller's) and equipment."""
+    """Discrete-time building (the exact ZOH model; an MPC may predict with a pruned copy,
+    hvacsim.controllers.prediction_structure) and equipment."""
 
     def __init__(self, structure: Structure) -> None:
         self.st = structure

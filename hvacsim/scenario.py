@@ -697,7 +697,7 @@ class SolverConfig(_Model):
         None,
         description="cyipopt only: Ipopt options added to a solve that starts from the last "
         "solution's multipliers shifted one step (controller.warm_start); null: hvacsim's "
-        "defaults (mu_init 1e-8, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
+        "defaults (mu_init, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
     )
 
 
@@ -775,6 +775,15 @@ class ControllerConfig(_Model):
         "each side, so that forecast errors do not push the room out of the real band [K]",
     )
     warm_start: bool = Field(True, description="start each solve from the shifted last plan")
+    prune_below: float = Field(
+        1e-12,
+        ge=0.0,
+        le=1e-3,
+        description="MPC kinds: entries of the discretised A, B and E smaller than this "
+        "fraction of their reference (the largest |A|; the largest entry of the same column "
+        "of B or E) are left out of the prediction model, which keeps its dynamics sparse; "
+        "the plant keeps the exact model; 0 keeps every entry (docs/model.md) [-]",
+    )
     solver: SolverConfig = Field(default_factory=SolverConfig)
     thermostat: ThermostatConfig = Field(
         default_factory=ThermostatConfig, description="parameters of kind thermostat"

@@ -2,9 +2,32 @@
 
 from __future__ import annotations
 
+import logging
+from dataclasses import replace
+
 from hvacsim.controllers.base import Controller, Decision
 from hvacsim.mpc.problem import Structure
+from hvacsim.physics import rc_network
 from hvacsim.scenario import Scenario
+
+log = logging.getLogger(__name__)
+
+
+def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
+    """The structure an MPC predicts with: the plant's, with the entries of A, B and E
+    below ``controller.prune_below`` of their reference left out (the plant keeps the
+    exact model; see :func:`hvacsim.physics.rc_network.pruned`)."""
+    tol = scenario.controller.prune_below
+    if tol == 0:
+        return structure
+    thermal, pruning = rc_network.pruned(structure.thermal, tol)
+    if any(pruning.dropped.values()):
+        log.info(
+            "prediction model: entries below %g of their reference left out (%s)",
+            tol,
+            pruning.summary(),
+        )
+    return replace(structure, thermal=thermal)
 
 
 def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Controller:
@@ -14,6 +37,8 @@ def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Co
     scenario configures (tests inject failing solvers this way).
     """
     kind = scenario.controller.kind
+    if kind in ("nl-empc", "linear-mpc"):
+        structure = prediction_structure(scenario, structure)
     if kind == "nl-empc":
         from hvacsim.controllers.nl_empc import NLEMPC
         from hvacsim.mpc.solver import IpoptSolver
@@ -38,4 +63,4 @@ def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Co
     raise ValueError(f"unknown controller kind {kind!r}")
 
 
-__all__ = ["Controller", "Decision", "make_controller"]
+__all__ = ["Controller", "Decision", "make_controller", "prediction_structure"]

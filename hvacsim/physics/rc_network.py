@@ -11,7 +11,7 @@ and d = [T_out, I_sol, Q_int].
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.linalg import expm
@@ -144,3 +144,51 @@ def time_constants_s(model: ContinuousModel) -> np.ndarray:
     """Time constants −1/λ of the network without air flow, sorted ascending [s]."""
     lam = np.linalg.eigvals(model.a).real
     return np.sort(-1.0 / lam)
+
+
+@dataclass(frozen=True)
+class Pruning:
+    """What :func:`pruned` left out: per matrix, the entries kept and dropped and the
+    largest dropped one relative to its reference (the largest |A|, or the largest entry
+    of the same column of B or E)."""
+
+    tolerance: float
+    kept: dict[str, int]
+    dropped: dict[str, int]
+    largest_dropped: dict[str, float]
+
+    def summary(self) -> str:
+        return ", ".join(
+            f"{m}: {self.kept[m]} of {self.kept[m] + self.dropped[m]} entries kept"
+            + (
+                f" (largest dropped {self.largest_dropped[m]:.1e} of its reference)"
+                if self.dropped[m]
+                else ""
+            )
+            for m in ("a", "b", "e")
+        )
+
+
+def pruned(model: DiscreteModel, tolerance: float) -> tuple[DiscreteModel, Pruning]:
+    """The model with the negligible entries of A, B and E set to 0.
+
+    The exact A = e^{A_c τ} couples every node to every other (it is dense although the
+    network is sparse), but the coupling decays with the distance in the network, most
+    entries being many orders of magnitude below the diagonal. An entry of A is dropped
+    when |A_ij| < tolerance · max |A|; an entry of B or E when it is below tolerance times
+    the largest magnitude in its column (each column has its own unit). tolerance 0
+    keeps the model as it is.
+    """
+    if tolerance < 0:
+        raise ValueError(f"tolerance must be ≥ 0, got {tolerance}")
+    out, kept, dropped, largest = {}, {}, {}, {}
+    for name in ("a", "b", "e"):
+        m = np.asarray(getattr(model, name), dtype=float)
+        ref = np.full(m.shape[1], np.abs(m).max()) if name == "a" else np.abs(m).max(axis=0)
+        small = (np.abs(m) < tolerance * ref[None, :]) & (m != 0.0)
+        out[name] = np.where(small, 0.0, m)
+        kept[name] = int(np.count_nonzero(out[name]))
+        dropped[name] = int(small.sum())
+        rel = np.abs(m) / np.where(ref > 0, ref, 1.0)[None, :]
+        largest[name] = float(rel[small].max()) if small.any() else 0.0
+    return replace(model, **out), Pruning(tolerance, kept, dropped, largest)

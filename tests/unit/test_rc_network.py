@@ -227,3 +227,78 @@ def test_time_constants_two_symmetric_nodes_by_hand():
     )
     expected = sorted([r * c, c / (1 / r + 2 / rb)])
     assert_allclose(time_constants_s(m), expected, rtol=1e-12, atol=0)
+
+
+def _row_model(n_zones: int):
+    from hvacsim.generators import row_of_rooms
+    from hvacsim.scenario import validate_data
+    from hvacsim.simulate import thermal_model
+
+    return thermal_model(validate_data(row_of_rooms(n_zones)))
+
+
+def test_pruning_with_tolerance_zero_keeps_the_model():
+    from hvacsim.physics.rc_network import pruned
+
+    model = _row_model(4)
+    same, report = pruned(model, 0.0)
+    for m in ("a", "b", "e"):
+        np.testing.assert_array_equal(getattr(same, m), getattr(model, m))
+        assert report.dropped[m] == 0
+
+
+def test_pruning_drops_only_entries_below_the_tolerance():
+    from hvacsim.physics.rc_network import pruned
+
+    model = _row_model(16)
+    tol = 1e-12
+    small, report = pruned(model, tol)
+    a, a_p = model.a, small.a
+    gone = (a != 0) & (a_p == 0)
+    assert gone.sum() == report.dropped["a"] > 0.5 * a.size  # most of the dense A
+    assert np.all(np.abs(a[gone]) < tol * np.abs(a).max())
+    np.testing.assert_array_equal(a_p[~gone], a[~gone])  # the rest untouched
+    for m in ("b", "e"):
+        full, cut = getattr(model, m), getattr(small, m)
+        col_max = np.abs(full).max(axis=0)
+        lost = (full != 0) & (cut == 0)
+        assert np.all(np.abs(full[lost]) < tol * np.broadcast_to(col_max, full.shape)[lost])
+    # a room's own diagonal and its neighbours survive
+    assert np.all(np.diag(a_p) == np.diag(a))
+
+
+def test_pruned_prediction_error_is_negligible():
+    """One step of the pruned model from random states, flows and disturbances stays
+    within 1e-9 K of the exact model (the bound Σ|dropped|·|input| says the same)."""
+    from hvacsim.physics.rc_network import pruned, step_state
+
+    model = _row_model(16)
+    small, _ = pruned(model, 1e-12)
+    rng = np.random.default_rng(5)
+    n, m = model.a.shape[0], model.b.shape[1]
+    for _ in range(20):
+        x = rng.uniform(15.0, 40.0, n)
+        u = rng.uniform(0.0, 0.5, m)
+        d = np.array([rng.uniform(10, 40), rng.uniform(0, 1000), rng.uniform(0, 2000)])
+        ts = np.full(m, 13.0)
+        exact, approx = step_state(model, x, u, ts, d), step_state(small, x, u, ts, d)
+        v = u * (ts - model.c @ x)
+        bound = (
+            np.abs(model.a - small.a) @ np.abs(x)
+            + np.abs(model.b - small.b) @ np.abs(v)
+            + np.abs(model.e - small.e) @ np.abs(d)
+        )
+        assert np.all(np.abs(exact - approx) <= bound + 1e-12)
+        assert np.abs(exact - approx).max() < 1e-9
+
+
+def test_the_plant_keeps_the_exact_model_and_the_mpc_predicts_with_the_pruned_one():
+    from hvacsim.generators import row_of_rooms
+    from hvacsim.scenario import validate_data
+    from hvacsim.simulate import ClosedLoop
+
+    loop = ClosedLoop(validate_data(row_of_rooms(4, duration="15min")))
+    exact = loop.structure.thermal.a
+    assert np.count_nonzero(exact) == exact.size  # e^{A_c τ} is dense
+    assert loop.plant.st.thermal.a is exact
+    assert np.count_nonzero(loop.controller.base.thermal.a) < exact.size
