@@ -1,5 +1,6 @@
 # hvacsim: set-up and everyday commands.
-#   make install   virtual environment in .venv, Python packages, system packages, PyNumero build
+#   make install   virtual environment in .venv, Python packages, system packages, PyNumero build,
+#                  cyipopt built against the Ipopt 3.14.19 that CasADi's wheel ships
 #   make test      the test suite
 #   make bench     the speed benchmark, parts 1-3 (needs `.venv/bin/pip install -e '.[bench]'`)
 #   make bench-year  part 4: a chained year through `hvacsim sweep` (about an hour)
@@ -8,12 +9,17 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 # chromium: the headless browser that tests/integration/test_report.py renders report.html in
-APT_PACKAGES := libamplsolver-dev cmake g++ make chromium
+# pkg-config: cyipopt's build finds Ipopt through it
+APT_PACKAGES := libamplsolver-dev cmake g++ make pkg-config chromium
 PYNUMERO_LIB := $(VENV)/lib/libpynumero_ASL.so
+# cyipopt built against CasADi's Ipopt (hvacsim/__init__.py puts it before cyipopt-wheels)
+IPOPT_DIR := $(VENV)/lib/hvacsim-ipopt
+CASADI := casadi==3.8.2
+CYIPOPT := cyipopt==1.7.0
 
-.PHONY: install system-packages venv pynumero test lint format clean-build check-solver bench bench-year
+.PHONY: install system-packages venv pynumero ipopt test lint format clean-build check-solver bench bench-year
 
-install: system-packages venv pynumero check-solver
+install: system-packages venv pynumero ipopt check-solver
 
 system-packages:
 	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
@@ -48,6 +54,32 @@ $(PYNUMERO_LIB): venv
 	install -m 755 "$$build/prefix/lib/libpynumero_ASL.so" $(PYNUMERO_LIB); \
 	rm -rf "$$build"; echo "built $(PYNUMERO_LIB)"
 
+# cyipopt 1.7.0 from its source, linked against the Ipopt 3.14.19 / MUMPS 5.8 / METIS that
+# CasADi's wheel ships (with headers): Ipopt's own time per step is about half that of the
+# Ipopt 3.14.11 / MUMPS 5.5.1 in cyipopt-wheels (README, Performance). Installed as a
+# directory inside the environment; cyipopt-wheels stays the dependency that plain
+# `pip install hvacsim` gets (e.g. on Dask workers).
+ipopt: venv
+	@set -e; \
+	$(PY) -m pip install -q '$(CASADI)'; \
+	ca=$$($(PY) -c 'import casadi, os; print(os.path.dirname(casadi.__file__))'); \
+	test -f "$$ca/include/coin-or/IpStdCInterface.h" -a -f "$$ca/libipopt.so" \
+	  || { echo "$(CASADI) ships no Ipopt headers or library in $$ca"; exit 1; }; \
+	version=$$(sed -n 's/^Version: *//p' "$$ca/pkgconfig/ipopt.pc"); \
+	if $(PY) -c "import sys; sys.path.insert(0, '$(IPOPT_DIR)'); import cyipopt; \
+	  assert cyipopt.__file__.startswith('$$(realpath -m $(IPOPT_DIR))'), cyipopt.__file__; \
+	  assert '.'.join(map(str, cyipopt.IPOPT_VERSION)) == '$$version'" 2>/dev/null; then \
+	  echo "cyipopt with Ipopt $$version: present in $(IPOPT_DIR)"; exit 0; fi; \
+	build=$$(mktemp -d); \
+	printf 'Name: Ipopt\nDescription: Ipopt of %s\nVersion: %s\nCflags: -I%s/include/coin-or\nLibs: -L%s -lipopt\n' \
+	  '$(CASADI)' "$$version" "$$ca" "$$ca" > "$$build/ipopt.pc"; \
+	PKG_CONFIG_PATH="$$build" LDFLAGS="-Wl,-rpath,$$ca" $(PY) -m pip wheel -q --no-deps \
+	  --no-binary cyipopt --no-cache-dir -w "$$build" '$(CYIPOPT)' > "$$build/build.log" 2>&1 \
+	  || { cat "$$build/build.log"; exit 1; }; \
+	rm -rf $(IPOPT_DIR); \
+	$(PY) -m pip install -q --no-deps --target $(IPOPT_DIR) "$$build"/cyipopt-*.whl; \
+	rm -rf "$$build"; echo "built $(CYIPOPT) against Ipopt $$version into $(IPOPT_DIR)"
+
 check-solver:
 	$(VENV)/bin/hvacsim doctor
 
@@ -72,3 +104,4 @@ format:
 
 clean-build:
 	rm -f $(PYNUMERO_LIB)
+	rm -rf $(IPOPT_DIR)

@@ -596,9 +596,23 @@ def doctor() -> None:
     m.c = pyo.Constraint(expr=m.x + m.y == 1)
     m.o = pyo.Objective(expr=(m.x - 2) ** 2 + m.y**2)
     res = solver.solve(m)
-    ok = res.status == "optimal" and abs(pyo.value(m.x) - 1.5) < 1e-6
+    import cyipopt
+
+    import hvacsim
+
+    build = hvacsim.IPOPT_BUILD_DIR
+    location = Path(cyipopt.__file__).resolve()
+    # make install's build, where it exists, must be the one imported
+    from_build = build.is_dir() and location.is_relative_to(build.resolve())
+    ok = (
+        res.status == "optimal"
+        and abs(pyo.value(m.x) - 1.5) < 1e-6
+        and (from_build or not build.is_dir())
+    )
     info = {
         "pynumero_library": str(pynumero_library()),
+        "ipopt_version": ".".join(map(str, cyipopt.IPOPT_VERSION)),
+        "cyipopt": str(location.parent),
         "status": res.status,
         "x": pyo.value(m.x),
         "expected_x": 1.5,

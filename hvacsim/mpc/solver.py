@@ -298,6 +298,7 @@ class NlpSession:
         self.var_shift = _shift_map(self.variables, timed)
         self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._scatter_plans: dict[tuple[str, ...], tuple] = {}
 
     def solve(
         self,
@@ -322,11 +323,12 @@ class NlpSession:
             x0 = np.array([v.value if v.value is not None else 0.0 for v in self.variables])
         else:
             x0 = self.x.copy()
-            for name, arr in (start or {}).items():
-                self._put(x0, name, arr)
-            for name, arr in (data or {}).items():
-                for vec in (x0, self.lb, self.ub):
-                    self._put(vec, name, arr)
+            if start:
+                pos, vals = self._scatter(start)
+                x0[pos] = vals
+            if data:
+                pos, vals = self._scatter(data)
+                x0[pos] = self.lb[pos] = self.ub[pos] = vals
         problem = _Problem(self.callbacks, self.lb, self.ub)
         for key, value in options.items():
             problem.add_option(key, value)
@@ -373,11 +375,23 @@ class NlpSession:
             objective=objective,
         )
 
-    def _put(self, vec: np.ndarray, name: str, arr) -> None:
-        pos = self.positions[name]
-        flat = np.broadcast_to(np.asarray(arr, dtype=float), self.shapes[name]).ravel()
-        inside = pos >= 0
-        vec[pos[inside]] = flat[inside]
+    def _scatter(self, values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """The NLP positions of the variables in ``values`` and the values that go there
+        (elements outside the NLP left out); the positions are worked out once per set
+        of names."""
+        names = tuple(values)
+        plan = self._scatter_plans.get(names)
+        if plan is None:
+            sizes = [int(np.prod(self.shapes[n], dtype=int)) for n in names]
+            pos = np.concatenate([self.positions[n] for n in names])
+            plan = (sizes, pos[pos >= 0], np.flatnonzero(pos >= 0))
+            self._scatter_plans[names] = plan
+        sizes, pos, take = plan
+        flat = [np.asarray(values[n], dtype=float).ravel() for n in names]
+        for n, f, size in zip(names, flat, sizes, strict=True):
+            if f.size != size:
+                raise ValueError(f"{n}: {f.size} values for a variable of shape {self.shapes[n]}")
+        return pos, np.concatenate(flat)[take]
 
     def _values(self, x: np.ndarray, given: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """The point ``x`` by variable; variables outside the NLP keep their ``given``

@@ -139,6 +139,13 @@ def test_export_later_step(scenarios_dir, smoke_run, tmp_path):
 
 
 def test_doctor():
+    import hvacsim
+
     r = invoke("doctor")
     assert r.exit_code == 0, r.output
-    assert json.loads(r.output)["status"] == "optimal"
+    info = json.loads(r.output)
+    assert info["status"] == "optimal"
+    # where `make install` built cyipopt against CasADi's Ipopt, that build is in use
+    if hvacsim.IPOPT_BUILD_DIR.is_dir():
+        assert info["cyipopt"].startswith(str(hvacsim.IPOPT_BUILD_DIR.resolve()))
+        assert info["ipopt_version"] == "3.14.19"
