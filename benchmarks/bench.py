@@ -41,9 +41,10 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from benchmarks import instrument  # noqa: E402
+from hvacsim.controllers import prediction_structure  # noqa: E402
 from hvacsim.generators import row_of_rooms  # noqa: E402
 from hvacsim.scenario import load_scenario, validate_data  # noqa: E402
-from hvacsim.simulate import ClosedLoop, thermal_model  # noqa: E402
+from hvacsim.simulate import ClosedLoop, structure_of, thermal_model  # noqa: E402
 
 PAPER = ROOT / "scenarios" / "paper-occupancy-2.yaml"
 RESULTS = ROOT / "benchmarks" / "results"
@@ -91,6 +92,10 @@ def machine() -> dict:
             versions[pkg] = metadata.version(pkg)
         except metadata.PackageNotFoundError:
             versions[pkg] = None
+    import cyipopt  # the build hvacsim imports (hvacsim/__init__.py)
+
+    versions["ipopt (used by hvacsim)"] = ".".join(map(str, cyipopt.IPOPT_VERSION))
+    versions["cyipopt (used by hvacsim)"] = str(Path(cyipopt.__file__).parent)
     return {
         "date": dt.datetime.now().astimezone().isoformat(timespec="seconds"),
         "host": platform.node(),
@@ -390,6 +395,7 @@ def scaling(horizons, zones, n_steps: int) -> dict:
             )
             scenario = validate_data(data)
             a_zoh = thermal_model(scenario).a
+            a_pred = prediction_structure(scenario, structure_of(scenario)).thermal.a
             run = run_loop("hvacsim", scenario)
             st = run["steps"]
             warm = st[1:]
@@ -402,6 +408,8 @@ def scaling(horizons, zones, n_steps: int) -> dict:
                 # the ZOH matrix A = e^{A_c τ} is dense: every node couples to every node
                 "a_nonzeros": int(np.count_nonzero(a_zoh)),
                 "a_entries_above_1e-12": int(np.sum(np.abs(a_zoh) > 1e-12 * np.abs(a_zoh).max())),
+                # what the MPC predicts with (controller.prune_below)
+                "a_prediction_nonzeros": int(np.count_nonzero(a_pred)),
                 "steps": len(st),
                 "first_step_s": st[0]["wall_s"],
                 "first_step_build_s": split0["build_model"] + split0["nlp_build"],
@@ -643,14 +651,14 @@ def report(res: dict) -> str:
             f"## 3. Scaling (hvacsim.generators.row_of_rooms, start {sc['start']}, "
             f"{sc['steps_per_point']} steps per point, step 0 left out)",
             "",
-            "| W | zones | nodes | nonzeros of A | W×zones | step [s] | Ipopt own [s] "
-            "| iterations | first step [s] | of which builds [s] |",
+            "| W | zones | nodes | nonzeros of A (plant / prediction) | W×zones | step [s] "
+            "| Ipopt own [s] | iterations | first step [s] | of which builds [s] |",
             "|---|---|---|---|---|---|---|---|---|---|",
         ]
         for p in sc["points"]:
             lines.append(
-                f"| {p['horizon_steps']} | {p['zones']} | {p['nodes']} | {p['a_nonzeros']} | "
-                f"{p['size']} | "
+                f"| {p['horizon_steps']} | {p['zones']} | {p['nodes']} | {p['a_nonzeros']} / "
+                f"{p.get('a_prediction_nonzeros', p['a_entries_above_1e-12'])} | {p['size']} | "
                 f"{p['step_wall_s']:.3f} | {p['ipopt_time_s']:.3f} | {p['iterations']:.0f} | "
                 f"{p['first_step_s']:.2f} | {p['first_step_build_s']:.2f} |"
             )
@@ -703,19 +711,26 @@ def why(res: dict) -> list[str]:
     if day and "hvacsim / plain CasADi" in missed:
         q = day["ratios"].get("hvacsim/casadi")
         if q:
+            ipopt = res.get("machine", {}).get("versions", {}).get("ipopt (used by hvacsim)")
+            build = (
+                f"Both run the same Ipopt {ipopt} build (hvacsim's cyipopt is built against "
+                "CasADi's Ipopt by `make install`), so the time per iteration differs by what "
+                "each hands Ipopt: hvacsim's NLP carries the data as fixed variables and keeps "
+                "grid power and x_0 as variables, so it is larger before Ipopt removes the "
+                "fixed ones. "
+                if ipopt == "3.14.19"
+                else f"hvacsim runs Ipopt {ipopt}, CasADi its own 3.14.19 build, which "
+                "`benchmarks/ipopt_builds.py` measures 2-3× faster on the same NLP; "
+                "`make install` builds cyipopt against CasADi's Ipopt to remove that gap. "
+            )
             out.append(
                 f"- **hvacsim / CasADi**: hvacsim needs {q['iterations']:.2f}× the Ipopt "
                 f"iterations, {q['ipopt_time_per_iteration']:.2f}× Ipopt's own time per "
-                f"iteration and {q['outside_ipopt']:.2f}× the time outside Ipopt. The time per "
-                "iteration is mostly the Ipopt build: `benchmarks/ipopt_builds.py` solves one "
-                "NLP through both builds with the same callbacks, and cyipopt-wheels' Ipopt "
-                "3.14.11 / MUMPS 5.5.1 / OpenBLAS 0.3.15 takes 2.8-3.0× CasADi's Ipopt 3.14.19 "
-                "/ MUMPS 5.8.2 for the same 26 iterations. Both warm-start the same way; the "
-                "extra iterations are already there cold (step 0: 41 against 26) and come "
-                "with the formulation, which differs (hvacsim keeps grid power and x_0 as "
-                "variables and the data as fixed variables); not investigated further. "
-                "Outside Ipopt, CasADi evaluates compiled SX functions while hvacsim "
-                "goes through PyNumero/ASL callbacks and Pyomo components (next item)."
+                f"iteration and {q['outside_ipopt']:.2f}× the time outside Ipopt. "
+                + build
+                + "Outside Ipopt, CasADi evaluates compiled SX functions while hvacsim's "
+                "callbacks go through the AMPL solver library, which also differentiates "
+                "with respect to the fixed data (next item)."
             )
     if day and "controller step" in missed:
         m = day["hvacsim_detail"]["split_median_s"]
@@ -732,24 +747,28 @@ def why(res: dict) -> list[str]:
             f"- **controller step / Ipopt's own time**: a warm step spends "
             f"{1000 * total:.1f} ms outside Ipopt's own {1000 * m['ipopt_own']:.1f} ms: "
             + ", ".join(f"{name} {1000 * m[k]:.1f} ms" for name, k in parts)
-            + ". The profile below shows where: Pyomo expression evaluation "
-            "(`visitor.py` dfs_postorder_stack, from `pyo.value` of the fan/chiller/HVAC "
-            "expressions in extract_plan and of the grid balance in initialize) and "
-            "thousands of `Var.set_value` calls per step (initialize, and the solution "
-            "copied back into the model), besides the ASL callbacks themselves."
+            + ". The model callbacks are the AMPL solver library's own evaluations of f, "
+            "∇f, g, its Jacobian and the Hessian (hvacsim's wrapper around them adds about "
+            "14 µs per iteration); they include the derivatives with respect to the data, "
+            "which enter as fixed variables so that the NLP is built once. The profile "
+            "below shows the rest."
         )
     sc = res.get("scaling")
     if sc and "per-step time exponent in W × zones" in missed:
         h = sc["fit_step_wall_per_iteration_s"]
-        nnz = sorted({(p["zones"], p["nodes"], p["a_nonzeros"]) for p in sc["points"]})
+        nnz = sorted(
+            {
+                (p["zones"], p["nodes"], p.get("a_prediction_nonzeros", p["a_nonzeros"]))
+                for p in sc["points"]
+            }
+        )
         out.append(
             f"- **scaling**: the time per Ipopt iteration grows as W^{h['exponent_in_W']:.2f}"
-            f" · zones^{h['exponent_in_zones']:.2f}: linear in the horizon, superlinear in "
-            "the zones, because the discretised A = e^{A_c τ} is dense: "
-            + ", ".join(f"{z} zones: {n} nodes, {a} nonzeros" for z, n, a in nnz)
-            + " per step of the dynamics (n², although the RC network is a chain), which "
-            "the dynamics constraints carry into the Jacobian and MUMPS. The warm "
-            "iterations also vary with the point (5-17), which the per-step fit includes."
+            f" · zones^{h['exponent_in_zones']:.2f}. The prediction model keeps "
+            + ", ".join(f"{z} zones: {n} nodes, {a} nonzeros of A" for z, n, a in nnz)
+            + " (controller.prune_below; the plant's A is dense), i.e. per node more in a "
+            "longer row, as a node's coupling reaches over several neighbours. The warm "
+            "iterations also vary with the point, which the per-step fit includes."
         )
     year = res.get("year")
     if year and "chained year" in missed:
@@ -758,7 +777,7 @@ def why(res: dict) -> list[str]:
             f"{year['wall_time_s'] / year['days']:.1f} s per day. A chain runs its cases in "
             "order (each day starts from the previous day's final state), so the "
             f"{year['workers']} workers cannot overlap; under 30 min needs ≤ 4.9 s per day, "
-            "40 % of what a day takes in the sweep."
+            f"{100 * 1800 / year['wall_time_s']:.0f} % of what a day takes in the sweep."
         )
     return out
 

@@ -138,7 +138,7 @@ def build_model(st: Structure, lm: LinearisedModel) -> pyo.ConcreteModel:
     th = st.thermal
     n, m = len(th.node_names), len(th.zone_names)
     room = th.zone_index
-    A, B, E, off = lm.a, lm.b, lm.e, lm.offset_c
+    A, B, off = lm.a, lm.b, lm.offset_c
     mdl = pyo.ConcreteModel(name="linear_empc")
     mpc_model.declare_sets(mdl, st)
     mpc_model.declare_data(mdl, st)
@@ -151,7 +151,7 @@ def build_model(st: Structure, lm: LinearisedModel) -> pyo.ConcreteModel:
             sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
             + sum(B[i, z] * b.u[k, z] for z in range(m) if B[i, z] != 0.0)
             + float(off[i])
-            + sum(E[i, e] * b.d[k, e] for e in range(3) if E[i, e] != 0.0)
+            + b.w[k, i]  # E d_k, with E = lm.e, the model's own (data_values)
         )
 
     @mdl.Expression(mdl.K)

@@ -30,7 +30,7 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     th = st.thermal
     n, m = len(th.node_names), len(th.zone_names)
     room = th.zone_index
-    A, B, E = th.a, th.b, th.e
+    A, B = th.a, th.b
     mdl = pyo.ConcreteModel(name="nl_empc")
     declare_sets(mdl, st)
     declare_data(mdl, st)
@@ -44,7 +44,7 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
         return b.x[k + 1, i] == (
             sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
             + sum(B[i, z] * v(b, k, z) for z in range(m) if B[i, z] != 0.0)
-            + sum(E[i, e] * b.d[k, e] for e in range(3) if E[i, e] != 0.0)
+            + b.w[k, i]
         )
 
     ca_cop_kw = st.cp_air_j_per_kg_k / st.cop / 1000.0
@@ -92,6 +92,7 @@ TIME_FIRST_INDEX = frozenset(
         "pch",
         "pdis",
         "d",
+        "w",
         "price",
         "pload",
         "pv",
@@ -133,6 +134,9 @@ def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
     mdl.data_names = []
     _data(mdl, "x0", mdl.N)
     _data(mdl, "d", mdl.K, mdl.D)
+    # the disturbances' forcing of each node, w[k] = E d[k] (one datum per dynamics row
+    # instead of three products; d itself enters the chiller power through T_out)
+    _data(mdl, "w", mdl.K, mdl.N)
     _data(mdl, "price", mdl.K)
     _data(mdl, "pload", mdl.K)
     _data(mdl, "pv", mdl.K)
@@ -274,6 +278,7 @@ def data_values(st: Structure, data: StepData) -> dict[str, np.ndarray]:
     out = {
         "x0": np.asarray(data.x0, dtype=float),
         "d": np.asarray(data.disturbances, dtype=float),
+        "w": np.asarray(data.disturbances, dtype=float) @ st.thermal.e.T,
         "price": np.asarray(data.price_per_kwh, dtype=float),
         "pload": np.asarray(data.load_kw, dtype=float),
         "pv": np.asarray(data.pv_kw, dtype=float),

@@ -271,7 +271,6 @@ class NlpSession:
 
         self.mdl = mdl
         self.nlp = PyomoNLP(mdl, nl_file_options=NL_OPTIONS)
-        self.callbacks = _Callbacks(self.nlp)
         self.variables = self.nlp.get_pyomo_variables()
         self.lb = self.nlp.primals_lb().copy()
         self.ub = self.nlp.primals_ub().copy()
@@ -294,11 +293,18 @@ class NlpSession:
             if v in in_nlp
         ]
         self.data_idx = np.asarray(self.nlp.get_primal_indices(self.data_vars), dtype=int)
+        # Ipopt sees the decision variables only: the data are held inside the callbacks
+        self.callbacks = _Callbacks(self.nlp, self.data_idx)
+        free = self.callbacks.free
         timed = getattr(mdl, "time_first_index", set())
-        self.var_shift = _shift_map(self.variables, timed)
+        shift = self.callbacks.reduced[_shift_map(self.variables, timed)[free]]
+        self.var_shift = np.where(shift >= 0, shift, np.arange(len(free)))
         self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._scatter_plans: dict[tuple[str, ...], tuple] = {}
+        # one Ipopt problem per set of options, reused from solve to solve (its bounds,
+        # those of the decision variables, do not change)
+        self._problems: dict[tuple, _Problem] = {}
 
     def solve(
         self,
@@ -329,22 +335,23 @@ class NlpSession:
             if data:
                 pos, vals = self._scatter(data)
                 x0[pos] = self.lb[pos] = self.ub[pos] = vals
-        problem = _Problem(self.callbacks, self.lb, self.ub)
-        for key, value in options.items():
-            problem.add_option(key, value)
-        problem.add_option("print_level", int(options.get("print_level", 0)))
-        problem.add_option("sb", str(options.get("sb", "yes")))  # no banner
+        held = self.lb[self.data_idx]
+        if not np.array_equal(held, self.ub[self.data_idx]):
+            raise ValueError("a data variable is not held at one value by its bounds")
+        self.callbacks.hold(held)
+        warm = warm_duals and self.duals is not None
+        problem = self._problem(options, warm)
         kwargs = {}
-        if warm_duals and self.duals is not None:
+        if warm:
             mult_g, z_l, z_u = self.duals
             kwargs = {
                 "lagrange": mult_g[self.con_shift],
                 "zl": z_l[self.var_shift],
                 "zu": z_u[self.var_shift],
             }
-            problem.add_option("warm_start_init_point", "yes")
+        problem.iterations, problem.callback_time_s = 0, 0.0
         t_solve = time.perf_counter()
-        x, info = problem.solve(x0, **kwargs)
+        x, info = problem.solve(x0[self.callbacks.free], **kwargs)
         wall_solve = time.perf_counter() - t_solve
         status = _IPOPT_STATUS.get(int(info["status"]), f"ipopt-status-{info['status']}")
         message = info["status_msg"]
@@ -352,7 +359,8 @@ class NlpSession:
             message = message.decode(errors="replace")
         values = objective = None
         if status in USABLE:
-            self.x = np.asarray(x, dtype=float).copy()
+            self.x = x0.copy()
+            self.x[self.callbacks.free] = x
             self.duals = (
                 np.asarray(info["mult_g"]).copy(),
                 np.asarray(info["mult_x_L"]).copy(),
@@ -374,6 +382,21 @@ class NlpSession:
             values=values,
             objective=objective,
         )
+
+    def _problem(self, options: dict, warm: bool) -> _Problem:
+        key = (tuple(sorted((k, str(v)) for k, v in options.items())), warm)
+        problem = self._problems.get(key)
+        if problem is None:
+            cb = self.callbacks
+            problem = _Problem(cb, self.lb[cb.free], self.ub[cb.free])
+            for k, v in options.items():
+                problem.add_option(k, v)
+            problem.add_option("print_level", int(options.get("print_level", 0)))
+            problem.add_option("sb", str(options.get("sb", "yes")))  # no banner
+            if warm:
+                problem.add_option("warm_start_init_point", "yes")
+            self._problems[key] = problem
+        return problem
 
     def _scatter(self, values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """The NLP positions of the variables in ``values`` and the values that go there
@@ -436,21 +459,34 @@ def _shift_map(components: list, timed: set[str]) -> np.ndarray:
 
 
 class _Callbacks:
-    """The NLP's functions for Ipopt, evaluated by the AMPL solver library directly.
+    """The NLP's functions for Ipopt over its free variables, evaluated by the AMPL
+    solver library directly.
 
-    They give what PyNumero's ``CyIpoptNLP`` gives for the same NLP (constraints as
-    g(x) − rhs with the equalities' right-hand side moved to the left, the lower
-    triangle of the Hessian of the Lagrangian), without building its sparse matrices
-    or its problem object at every solve: the structures are read once here. As in
-    PyNumero, values are cached per point, and the Hessian is evaluated only after the
-    objective and constraints at the same point (the library reuses their sweep).
-    tests/unit/test_solver.py compares every function with PyNumero's at random points.
+    The variables at ``held`` (the data, see :meth:`hold`) are not Ipopt's: the callbacks
+    put them into the full point themselves and leave their gradient, Jacobian and
+    Hessian entries out, which is what Ipopt's own ``fixed_variable_treatment
+    make_parameter`` would do with them as fixed variables. Ipopt's problem then keeps
+    the same bounds from solve to solve. Otherwise the functions are what PyNumero's
+    ``CyIpoptNLP`` gives (constraints as g(x) − rhs with the equalities' right-hand side
+    moved to the left, the lower triangle of the Hessian of the Lagrangian), with the
+    structures read once. Values are cached per point, and the Hessian is evaluated only
+    after the objective and constraints at the same point (the library reuses their
+    sweep). tests/unit/test_solver.py compares them with PyNumero's at random points.
     """
 
-    def __init__(self, nlp) -> None:
+    def __init__(self, nlp, held: np.ndarray | None = None) -> None:
         self._error = cyipopt.CyIpoptEvaluationError
         self.asl = nlp._asl  # PyNumero's AmplInterface of this NLP (pyomo is pinned)
-        self.n, self.m = nlp.n_primals(), nlp.n_constraints()
+        n_full, self.m = nlp.n_primals(), nlp.n_constraints()
+        # the held positions in the order given (that of hold's values)
+        self.held = np.zeros(0, dtype=int) if held is None else np.asarray(held, dtype=int)
+        is_free = np.ones(n_full, dtype=bool)
+        is_free[self.held] = False
+        self.free = np.flatnonzero(is_free)
+        self.n = len(self.free)
+        # full position -> position among the free variables (-1: held)
+        self.reduced = np.full(n_full, -1, dtype=int)
+        self.reduced[self.free] = np.arange(self.n)
         self.cl = nlp.constraints_lb().copy()
         self.cu = nlp.constraints_ub().copy()
         gl, gu = np.zeros(self.m), np.zeros(self.m)
@@ -458,22 +494,41 @@ class _Callbacks:
         self.asl.get_g_upper_bounds(gu)
         self.rhs = np.where(gl == gu, gu, 0.0)
         jac = nlp.evaluate_jacobian()
-        self.jac_structure = (np.asarray(jac.row), np.asarray(jac.col))
+        rows, cols = np.asarray(jac.row), np.asarray(jac.col)
+        self._jac_keep = is_free[cols]
+        self.jac_structure = (rows[self._jac_keep], self.reduced[cols[self._jac_keep]])
         nh = self.asl.get_nnz_hessian_lag()
         hr, hc = np.zeros(nh, dtype=np.intc), np.zeros(nh, dtype=np.intc)
         self.asl.struct_hes_lag(hr, hc)
-        hr, hc = hr - 1, hc - 1
-        self.hess_structure = (np.maximum(hr, hc), np.minimum(hr, hc))
+        hr, hc = hr.astype(int) - 1, hc.astype(int) - 1
+        self._hess_keep = is_free[hr] & is_free[hc]
+        r, c = self.reduced[hr[self._hess_keep]], self.reduced[hc[self._hess_keep]]
+        self.hess_structure = (np.maximum(r, c), np.minimum(r, c))
         self._g = np.zeros(self.m)
-        self._jac = np.zeros(len(jac.data))
-        self._grad = np.zeros(self.n)
+        self._jac = np.zeros(len(rows))
+        self._grad = np.zeros(n_full)
         self._hess = np.zeros(nh)
+        self._full = nlp.init_primals().copy()  # the point the library evaluates at
         self._x = np.full(self.n, np.nan)
         self._have: dict[str, object] = {}
+
+    def hold(self, values: np.ndarray) -> None:
+        """The values of the held variables (in the order given at construction) for the
+        next evaluations."""
+        self._full[self.held] = values
+        self._x[:] = np.nan  # every cached value is stale
+        self._have = {}
+
+    def full_point(self, x: np.ndarray) -> np.ndarray:
+        """The point over all the NLP's variables for free values ``x``."""
+        out = self._full.copy()
+        out[self.free] = x
+        return out
 
     def _at(self, x: np.ndarray) -> None:
         if not np.array_equal(x, self._x):
             self._x = np.array(x, dtype=float)
+            self._full[self.free] = self._x
             self._have = {}
 
     def _eval(self, what: str, fn):
@@ -486,18 +541,18 @@ class _Callbacks:
 
     def objective(self, x):
         self._at(x)
-        return self._eval("objective", lambda: self.asl.eval_f(self._x))
+        return self._eval("objective", lambda: self.asl.eval_f(self._full))
 
     def gradient(self, x):
         self._at(x)
-        self._eval("gradient", lambda: self.asl.eval_deriv_f(self._x, self._grad))
-        return self._grad.copy()
+        self._eval("gradient", lambda: self.asl.eval_deriv_f(self._full, self._grad))
+        return self._grad[self.free]
 
     def constraints(self, x):
         self._at(x)
 
         def g():
-            self.asl.eval_g(self._x, self._g)
+            self.asl.eval_g(self._full, self._g)
             self._g -= self.rhs
 
         self._eval("constraints", g)
@@ -505,23 +560,23 @@ class _Callbacks:
 
     def jacobian(self, x):
         self._at(x)
-        self._eval("jacobian", lambda: self.asl.eval_jac_g(self._x, self._jac))
-        return self._jac.copy()
+        self._eval("jacobian", lambda: self.asl.eval_jac_g(self._full, self._jac))
+        return self._jac[self._jac_keep]
 
     def hessian(self, x, y, obj_factor):
         self.objective(x)
         self.constraints(x)
         y = np.asarray(y, dtype=float)
         try:
-            self.asl.eval_hes_lag(self._x, y, self._hess, obj_factor=float(obj_factor))
+            self.asl.eval_hes_lag(self._full, y, self._hess, obj_factor=float(obj_factor))
         except Exception as exc:
             raise self._error(f"error in the evaluation of the Hessian: {exc}") from None
-        return self._hess.copy()
+        return self._hess[self._hess_keep]
 
 
 class _Problem(_ProblemBase):
-    """One Ipopt run over an NLP's :class:`_Callbacks` with this solve's bounds, timing
-    the callbacks (``callback_time_s``) and counting the iterations."""
+    """An Ipopt problem over an NLP's :class:`_Callbacks` (solved again and again),
+    timing the callbacks of a solve (``callback_time_s``) and counting its iterations."""
 
     def __init__(self, cb: _Callbacks, lb: np.ndarray, ub: np.ndarray) -> None:
         self.cb = cb

@@ -48,9 +48,16 @@ def _dense(structure, values, shape):
     return coo_matrix((values, (rows, cols)), shape=shape).toarray()
 
 
-def test_callbacks_equal_pynumeros(nlp):
-    ours, ref = _Callbacks(nlp), CyIpoptNLP(nlp)
+@pytest.mark.parametrize("every", [0, 5], ids=["all-free", "every-5th-held"])
+def test_callbacks_equal_pynumeros(nlp, every):
+    """Our callbacks over the free variables equal PyNumero's over all of them, restricted
+    to the free ones, with the held variables at their values."""
     n, m = nlp.n_primals(), nlp.n_constraints()
+    # held in an order of their own, as the data are
+    held = np.arange(0, n, every)[::-1] if every else np.zeros(0, dtype=int)
+    ours, ref = _Callbacks(nlp, held), CyIpoptNLP(nlp)
+    free = np.setdiff1d(np.arange(n), held)
+    np.testing.assert_array_equal(ours.free, free)
     np.testing.assert_array_equal(ours.cl, ref.g_lb())
     np.testing.assert_array_equal(ours.cu, ref.g_ub())
     rng = np.random.default_rng(11)
@@ -59,17 +66,36 @@ def test_callbacks_equal_pynumeros(nlp):
         x = x0 + rng.normal(0.0, 0.3, n)
         y = rng.normal(0.0, 2.0, m)
         of = float(rng.uniform(0.5, 2.0))
+        ours.hold(x[held])
+        xf = x[free]
         # the Hessian first at a new point: it must evaluate f and g there itself
-        h_ours = _dense(ours.hess_structure, ours.hessian(x, y, of), (n, n))
-        h_ref = _dense(ref.hessianstructure(), ref.hessian(x, y, of), (n, n))
+        h_ours = _dense(ours.hess_structure, ours.hessian(xf, y, of), (len(free),) * 2)
+        h_ref = _dense(ref.hessianstructure(), ref.hessian(x, y, of), (n, n))[np.ix_(free, free)]
         np.testing.assert_allclose(h_ours, h_ref, rtol=1e-13, atol=1e-13)
         assert np.all(np.tril(h_ours) == h_ours), "Ipopt takes the lower triangle"
-        assert ours.objective(x) == pytest.approx(ref.objective(x), rel=1e-14, abs=1e-14)
-        np.testing.assert_allclose(ours.gradient(x), ref.gradient(x), rtol=1e-14, atol=1e-14)
-        np.testing.assert_allclose(ours.constraints(x), ref.constraints(x), rtol=1e-13, atol=1e-12)
-        j_ours = _dense(ours.jac_structure, ours.jacobian(x), (m, n))
-        j_ref = _dense(ref.jacobianstructure(), ref.jacobian(x), (m, n))
+        assert ours.objective(xf) == pytest.approx(ref.objective(x), rel=1e-14, abs=1e-14)
+        np.testing.assert_allclose(ours.gradient(xf), ref.gradient(x)[free], rtol=1e-14, atol=1e-14)
+        np.testing.assert_allclose(ours.constraints(xf), ref.constraints(x), rtol=1e-13, atol=1e-12)
+        j_ours = _dense(ours.jac_structure, ours.jacobian(xf), (m, len(free)))
+        j_ref = _dense(ref.jacobianstructure(), ref.jacobian(x), (m, n))[:, free]
         np.testing.assert_allclose(j_ours, j_ref, rtol=1e-14, atol=1e-14)
+        np.testing.assert_array_equal(ours.full_point(xf), x)
+
+
+def test_holding_new_values_invalidates_the_cache(nlp):
+    n = nlp.n_primals()
+    held = np.arange(0, n, 3)[::-1]
+    cb = _Callbacks(nlp, held)
+    x = nlp.init_primals().copy() + 0.1
+    cb.hold(x[held])
+    g1 = cb.constraints(x[cb.free])
+    cb.hold(x[held] + 1.0)
+    g2 = cb.constraints(x[cb.free])
+    ref = CyIpoptNLP(nlp)
+    x2 = x.copy()
+    x2[held] += 1.0
+    np.testing.assert_allclose(g2, ref.constraints(x2), rtol=1e-13, atol=1e-12)
+    assert not np.allclose(g1, g2) or n < 3
 
 
 def test_callbacks_do_not_hand_out_their_buffers(nlp):
