@@ -128,8 +128,9 @@ def declare_sets(mdl: pyo.ConcreteModel, st: Structure) -> None:
 
 def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
     """Declare the step data (the battery's and the demand charge's are declared with
-    their parts): variables held by equal bounds (Ipopt treats them as parameters), so
-    that a solver interface that keeps the model's NLP from step to step sees new data.
+    their parts): variables held by equal bounds (the solver keeps them out of Ipopt's
+    variables), so that a solver interface that keeps the model's NLP from step to step
+    sees new data.
     Their names are listed in ``mdl.data_names``; :func:`load_data` writes them."""
     mdl.data_names = []
     _data(mdl, "x0", mdl.N)
