@@ -749,13 +749,14 @@ def why(res: dict) -> list[str]:
             + ", ".join(f"{name} {1000 * m[k]:.1f} ms" for name, k in parts)
             + ". The model callbacks are the AMPL solver library's own evaluations of f, "
             "∇f, g, its Jacobian and the Hessian (hvacsim's wrapper around them adds about "
-            "14 µs per iteration); they include the derivatives with respect to the data, "
-            "which enter as fixed variables so that the NLP is built once. The profile "
-            "below shows the rest."
+            "14 µs per iteration). The library also differentiates with respect to the "
+            "data, which are variables of the NLP so that it is built once (the callbacks "
+            "drop those entries before Ipopt sees them). The profile below shows the rest."
         )
     sc = res.get("scaling")
     if sc and "per-step time exponent in W × zones" in missed:
         h = sc["fit_step_wall_per_iteration_s"]
+        its = [p["iterations"] for p in sc["points"]]
         nnz = sorted(
             {
                 (p["zones"], p["nodes"], p.get("a_prediction_nonzeros", p["a_nonzeros"]))
@@ -766,9 +767,15 @@ def why(res: dict) -> list[str]:
             f"- **scaling**: the time per Ipopt iteration grows as W^{h['exponent_in_W']:.2f}"
             f" · zones^{h['exponent_in_zones']:.2f}. The prediction model keeps "
             + ", ".join(f"{z} zones: {n} nodes, {a} nonzeros of A" for z, n, a in nnz)
-            + " (controller.prune_below; the plant's A is dense), i.e. per node more in a "
-            "longer row, as a node's coupling reaches over several neighbours. The warm "
-            "iterations also vary with the point, which the per-step fit includes."
+            + " (controller.prune_below; the plant's A is dense). Ipopt's own time per "
+            "iteration and per unit of W × zones still grows with the zones: "
+            + ", ".join(f"{z} zones {1e6 * t:.0f} µs" for z, t in _ipopt_per_iteration_and_unit(sc))
+            + " at the largest common W. That is MUMPS factorising a KKT matrix coupled along "
+            "the window and along the row at once, like a two-dimensional grid, whose fill "
+            "and work grow faster than its size (for a grid graph at least as N log N and "
+            "N^1.5 whatever the elimination order). The warm iterations also vary with "
+            f"the point ({min(its):.0f} to {max(its):.0f} here), which the per-step fit "
+            "includes."
         )
     year = res.get("year")
     if year and "chained year" in missed:
@@ -782,6 +789,21 @@ def why(res: dict) -> list[str]:
     return out
 
 
+def _ipopt_per_iteration_and_unit(sc: dict) -> list[tuple[int, float]]:
+    """(zones, Ipopt's own time per iteration and per W × zones) at the largest W that
+    every zone count has."""
+    pts = sc["points"]
+    zones = sorted({p["zones"] for p in pts})
+    by_zone = [{p["horizon_steps"] for p in pts if p["zones"] == z} for z in zones]
+    common = set.intersection(*by_zone)
+    w = max(common)
+    out = []
+    for z in zones:
+        (p,) = [p for p in pts if p["zones"] == z and p["horizon_steps"] == w]
+        out.append((z, p["ipopt_time_s"] / max(1.0, p["iterations"]) / p["size"]))
+    return out
+
+
 def targets(res: dict) -> list[dict]:
     out = []
     day = res.get("paper_day")
@@ -791,10 +813,11 @@ def targets(res: dict) -> list[dict]:
             out.append({"target": name, "measured": "not measured", "met": "–"})
             return
         met = value <= limit
-        miss = "" if met else f" (missed by {100 * (value / limit - 1):.0f} %)"
-        out.append(
-            {"target": name, "measured": fmt.format(value) + miss, "met": "yes" if met else "no"}
-        )
+        over = 100 * (value / limit - 1)
+        close = abs(over) < 2  # near the limit: enough digits to tell
+        shown = f"{value:.4f}" if close and fmt == "{:.2f}" else fmt.format(value)
+        miss = "" if met else f" (missed by {over:.{1 if over < 10 else 0}f} %)"
+        out.append({"target": name, "measured": shown + miss, "met": "yes" if met else "no"})
 
     if day:
         r = day["ratios"]

@@ -1,12 +1,14 @@
 """Diagnostic: the same NLP through two Ipopt builds (not part of `make bench`).
 
-hvacsim runs the Ipopt 3.14.11 / MUMPS 5.5.1 / OpenBLAS 0.3.15 that the
-``cyipopt-wheels`` wheel bundles; CasADi 3.8.2 ships its own Ipopt 3.14.19 / MUMPS 5.8.2.
-This script takes the paper day's step-0 problem as the CasADi peer writes it
-(benchmarks/peers.py), and solves it cold, with the same options, through
+The ``cyipopt-wheels`` wheel (hvacsim's declared dependency) bundles Ipopt 3.14.11 /
+MUMPS 5.5.1 / OpenBLAS 0.3.15; CasADi 3.8.2 ships its own Ipopt 3.14.19 / MUMPS 5.8.2,
+against which `make install` builds the cyipopt that hvacsim then uses. This script
+imports cyipopt before hvacsim, so it gets cyipopt-wheels' build, takes the paper day's
+step-0 problem as the CasADi peer writes it (benchmarks/peers.py), and solves it cold,
+with the same options, through
 
 - CasADi's ``nlpsol`` (its Ipopt build), and
-- cyipopt (the build hvacsim uses), with CasADi's compiled functions as callbacks,
+- cyipopt-wheels' build, with CasADi's compiled functions as callbacks,
 
 so that the NLP, the derivatives and the start are identical and only the Ipopt/MUMPS
 build differs. It prints the iterations and the time inside Ipopt without the callbacks,
@@ -34,7 +36,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     warnings.filterwarnings("ignore")
     import casadi as ca
-    import cyipopt
+    import cyipopt  # before hvacsim: cyipopt-wheels' build (hvacsim/__init__.py)
 
     from benchmarks.peers import CasadiEMPC
     from hvacsim.mpc.solver import ensure_pynumero
@@ -134,7 +136,10 @@ def main(argv=None) -> int:
 
     print("same NLP (the CasADi peer's step 0 of the paper day), cold start, tol 1e-8")
     print(f"  CasADi's Ipopt : {it_ca} iterations, Ipopt's own {1000 * best_ca:.1f} ms, f {f_ca!r}")
-    print(f"  cyipopt's Ipopt: {it_cy} iterations, Ipopt's own {1000 * best_cy:.1f} ms, f {f_cy!r}")
+    version = ".".join(map(str, cyipopt.IPOPT_VERSION))
+    print(
+        f"  cyipopt {version}: {it_cy} iterations, Ipopt's own {1000 * best_cy:.1f} ms, f {f_cy!r}"
+    )
     print(f"  ratio cyipopt / CasADi: {best_cy / best_ca:.2f}")
     return 0
 
