@@ -3,7 +3,7 @@
 #                  cyipopt built against the Ipopt 3.14.19 that CasADi's wheel ships
 #   make test      the test suite
 #   make bench     the speed benchmark, parts 1-3 (needs `.venv/bin/pip install -e '.[bench]'`)
-#   make bench-year  part 4: a chained year through `hvacsim sweep` (about an hour)
+#   make bench-year  part 4: a chained year through `hvacsim sweep` (about 25 minutes)
 SHELL := /bin/bash
 PYTHON ?= python3
 VENV := .venv
