@@ -153,7 +153,13 @@ class IpoptSolver:
         self.warm_duals = False  # set by a controller that shifts its last solution
         if name == "cyipopt":
             ensure_pynumero()
-            import cyipopt  # noqa: F401  (fail here, not in the first solve)
+            try:  # fail here, not in the first solve
+                import cyipopt  # noqa: F401
+            except ImportError as exc:
+                raise SolverUnavailableError(
+                    f"cyipopt could not be imported ({exc}); run `make install`, which "
+                    "installs it and builds it against CasADi's Ipopt"
+                ) from None
         elif name == "ipopt":
             self._solver = pyo.SolverFactory("ipopt")
             if not self._solver.available(exception_flag=False):
