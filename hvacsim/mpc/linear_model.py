@@ -75,23 +75,37 @@ class LinearisedModel:
         flows [kg/s] and disturbances d = [T_out °C, I_sol W/m², Q_int W]."""
         return self.a @ x + self.b @ flow_kg_s + self.offset_c + self.e @ d
 
-    def fan_power_kw(self, flow_kg_s: np.ndarray) -> float:
+    # The powers below sum over the last axis (the zones): one step's flows and room
+    # temperatures give a float, several steps' (steps × zones, with one outdoor
+    # temperature per step) an array of one power per step.
+
+    def fan_power_kw(self, flow_kg_s: np.ndarray) -> float | np.ndarray:
         """Tangent fan power [kW] (negative at low flow)."""
-        return float(np.sum(self.fan_kw + self.fan_kw_per_kg_s * flow_kg_s))
+        return _per_step(np.sum(self.fan_kw + self.fan_kw_per_kg_s * flow_kg_s, axis=-1))
 
-    def chiller_power_kw(self, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float) -> float:
+    def chiller_power_kw(
+        self, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float | np.ndarray
+    ) -> float | np.ndarray:
         """Tangent chiller power [kW]."""
-        return float(
+        return _per_step(
             self.chiller_kw
-            + np.sum(self.chiller_kw_per_kg_s * flow_kg_s + self.chiller_kw_per_k_room * rooms_c)
-            + self.chiller_kw_per_k_out * t_out_c
+            + np.sum(
+                self.chiller_kw_per_kg_s * flow_kg_s + self.chiller_kw_per_k_room * rooms_c,
+                axis=-1,
+            )
+            + self.chiller_kw_per_k_out * np.asarray(t_out_c)
         )
 
-    def hvac_power_kw(self, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float) -> float:
+    def hvac_power_kw(
+        self, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float | np.ndarray
+    ) -> float | np.ndarray:
         """The controller's HVAC power max(0, tangent fan + chiller) [kW]."""
-        return max(
-            0.0, self.fan_power_kw(flow_kg_s) + self.chiller_power_kw(flow_kg_s, rooms_c, t_out_c)
-        )
+        tangent = self.fan_power_kw(flow_kg_s) + self.chiller_power_kw(flow_kg_s, rooms_c, t_out_c)
+        return _per_step(np.maximum(0.0, tangent))
+
+
+def _per_step(power) -> float | np.ndarray:
+    return float(power) if np.ndim(power) == 0 else power
 
 
 def linearise(st: Structure, point: OperatingPoint) -> LinearisedModel:
@@ -234,13 +248,8 @@ def tangent_powers(
     ``chiller`` of :func:`build_model`); arguments as :func:`hvacsim.mpc.model.hvac_powers`."""
     flows = np.asarray(flows, dtype=float)
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
-    fan = np.sum(lm.fan_kw + lm.fan_kw_per_kg_s * flows, axis=1)
-    chiller = (
-        lm.chiller_kw
-        + np.sum(lm.chiller_kw_per_kg_s * flows + lm.chiller_kw_per_k_room * rooms, axis=1)
-        + lm.chiller_kw_per_k_out * np.asarray(disturbances)[:, T_OUT]
-    )
-    return fan, chiller
+    t_out = np.asarray(disturbances)[:, T_OUT]
+    return lm.fan_power_kw(flows), lm.chiller_power_kw(flows, rooms, t_out)
 
 
 def plan_powers(lm: LinearisedModel):

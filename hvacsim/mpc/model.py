@@ -21,6 +21,7 @@ import numpy as np
 import pyomo.environ as pyo
 
 from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.physics import hvac
 
 T_OUT, SOLAR, GAIN = 0, 1, 2
 
@@ -443,14 +444,15 @@ def hvac_powers(
     ((W+1) × nodes; step k uses row k) and disturbances (W × 3)."""
     flows = np.asarray(flows, dtype=float)
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
-    fan = np.sum(st.fan_rated_power_w / 1000.0 * (flows / st.fan_rated_flow_kg_s) ** 3, axis=1)
-    dp = st.return_ratio
-    mixed = dp * rooms + (1.0 - dp) * np.asarray(disturbances)[:, T_OUT, None]
-    chiller = (
-        st.cp_air_j_per_kg_k
-        / st.cop
-        / 1000.0
-        * np.sum(flows * (mixed - st.supply_air_temp_c), axis=1)
+    fan = hvac.fan_power_kw(flows, st.fan_rated_power_w, st.fan_rated_flow_kg_s).sum(axis=1)
+    chiller = hvac.chiller_power_kw(
+        flows,
+        rooms,
+        np.asarray(disturbances)[:, T_OUT, None],
+        st.supply_air_temp_c,
+        st.cp_air_j_per_kg_k,
+        st.cop,
+        st.return_ratio,
     )
     return fan, chiller
 

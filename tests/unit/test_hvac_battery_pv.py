@@ -61,6 +61,19 @@ def test_chiller_with_return_air():
     assert got == pytest.approx(5.3064, rel=1e-12)
 
 
+def test_chiller_of_several_steps_is_one_power_per_step():
+    """Steps × zones in, one power per step out, each the hand value of its step."""
+    flows = np.array([FLOW, np.zeros(2), 2.0 * FLOW])
+    rooms = np.array([ROOM, ROOM, ROOM + 1.0])
+    t_out = np.array([[30.0], [25.0], [32.0]])
+    got = chiller_power_kw(flows, rooms, t_out, TS, CP, COP, 0.3)
+    assert got.shape == (3,)
+    assert got[0] == pytest.approx(5.3064, rel=1e-12)  # test_chiller_with_return_air
+    assert got[1] == 0.0
+    mixed = 0.3 * (ROOM + 1.0) + 0.7 * 32.0
+    assert got[2] == pytest.approx(1005.0 * np.sum(2.0 * FLOW * (mixed - TS)) / 3.5e3, rel=1e-12)
+
+
 def test_chiller_zero_flow_is_zero():
     got = chiller_power_kw(np.zeros(2), ROOM, T_OUT, TS, CP, COP, 0.3)
     assert got == pytest.approx(0.0, abs=1e-15)
