@@ -27,7 +27,7 @@ from typing import Any, get_args
 import numpy as np
 import pandas as pd
 
-from hvacsim.errors import HvacsimError, OutputExistsError, ScenarioError
+from hvacsim.errors import HvacsimError, ScenarioError
 from hvacsim.io import results
 from hvacsim.runner import RunResult, run_scenario
 from hvacsim.scenario import ControllerConfig, Scenario, load_scenario
@@ -216,16 +216,7 @@ def run_comparison(
     scenarios = load_variants(path, variants, list(overrides))
     first = scenarios[variants[0].name]
     out = Path(out_dir) if out_dir is not None else default_out_dir(first)
-    existing = _existing_outputs(out, variants)
-    if existing and not force:
-        shown = ", ".join(str(p) for p in existing[:4]) + (" …" if len(existing) > 4 else "")
-        raise OutputExistsError(
-            f"{out} already holds a comparison ({shown}); use --force to overwrite it or "
-            "--out to pick another folder"
-        )
-    if out.exists() and not out.is_dir():
-        raise OutputExistsError(f"{out} exists and is not a folder")
-    out.mkdir(parents=True, exist_ok=True)
+    results.claim_out_dir(out, _existing_outputs(out, variants), force, "a comparison", show=4)
     for p in (out / COMPARISON_CSV, out / COMPARISON_FIGURE):
         p.unlink(missing_ok=True)
     runs: dict[str, RunResult] = {}

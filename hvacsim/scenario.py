@@ -908,15 +908,21 @@ def set_override(data: dict[str, Any], assignment: str) -> None:
         value = yaml_load(text)
     except yaml.YAMLError as exc:
         raise ScenarioError(f"--set {key}: value is not valid YAML ({exc})", key=key) from None
+    assign(data, ".".join(path), value, context="--set: ")
+
+
+def assign(data: dict[str, Any], key: str, value: Any, context: str = "") -> None:
+    """Set ``key`` (a dotted path) to ``value`` in raw scenario data. A missing or null
+    intermediate becomes a mapping; a non-mapping one is a ScenarioError whose message
+    begins with ``context``."""
+    path = key.split(".")
     node = data
     for i, part in enumerate(path[:-1]):
         nxt = node.get(part)
         if nxt is None:
             nxt = node[part] = {}
         if not isinstance(nxt, dict):
-            raise ScenarioError(
-                f"--set: {'.'.join(path[: i + 1])} is not a mapping", key=".".join(path)
-            )
+            raise ScenarioError(f"{context}{'.'.join(path[: i + 1])} is not a mapping", key=key)
         node = nxt
     node[path[-1]] = value
 

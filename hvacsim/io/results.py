@@ -38,17 +38,28 @@ def prepare_out_dir(path: Path, force: bool) -> Path:
     """
     path = Path(path)
     existing = [f for f in OUTPUT_FILES if (path / f).exists()]
+    claim_out_dir(path, existing, force, "a run")
+    for f in existing:
+        (path / f).unlink()
+    return path
+
+
+def claim_out_dir(
+    path: Path, existing: list, force: bool, holds: str, show: int | None = None
+) -> None:
+    """Create the folder ``path`` for new outputs. ``existing``: hvacsim's own outputs
+    already there (``holds`` says what they make up, e.g. "a run"); without ``force``
+    they are refused, naming them (the first ``show`` of them, if given)."""
     if existing and not force:
+        names = [str(f) for f in (existing if show is None else existing[:show])]
+        more = " …" if show is not None and len(existing) > show else ""
         raise OutputExistsError(
-            f"{path} already holds a run ({', '.join(existing)}); use --force to overwrite "
-            "it or --out to pick another folder"
+            f"{path} already holds {holds} ({', '.join(names)}{more}); use --force to "
+            "overwrite it or --out to pick another folder"
         )
     if path.exists() and not path.is_dir():
         raise OutputExistsError(f"{path} exists and is not a folder")
     path.mkdir(parents=True, exist_ok=True)
-    for f in existing:
-        (path / f).unlink()
-    return path
 
 
 def write_checkpoint(out: Path, arrays: dict[str, np.ndarray]) -> None:

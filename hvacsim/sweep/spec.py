@@ -35,6 +35,7 @@ from hvacsim.errors import ScenarioError
 from hvacsim.scenario import (
     Scenario,
     _line_index,
+    assign,
     parse_duration,
     read_yaml,
     validate_data,
@@ -229,19 +230,9 @@ def _is_number(v: Any) -> bool:
 
 
 def apply_override(data: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (a dotted path) to ``value`` in raw scenario data, exactly as
-    :func:`hvacsim.scenario.set_override` does for ``--set`` (a missing or null
-    intermediate becomes a mapping; a non-mapping one is an error)."""
-    path = key.split(".")
-    node = data
-    for i, part in enumerate(path[:-1]):
-        nxt = node.get(part)
-        if nxt is None:
-            nxt = node[part] = {}
-        if not isinstance(nxt, dict):
-            raise ScenarioError(f"{'.'.join(path[: i + 1])} is not a mapping", key=key)
-        node = nxt
-    node[path[-1]] = copy.deepcopy(value)
+    """Set ``key`` (a dotted path) to a copy of ``value`` in raw scenario data, as ``--set``
+    does (:func:`hvacsim.scenario.assign`)."""
+    assign(data, key, copy.deepcopy(value))
 
 
 def _check_key(spec_path: Path, lines: dict, where: tuple, key: Any) -> str:
