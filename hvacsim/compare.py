@@ -29,6 +29,7 @@ import pandas as pd
 
 from hvacsim.errors import HvacsimError, ScenarioError
 from hvacsim.io import results
+from hvacsim.io.tables import flatten
 from hvacsim.runner import RunResult, run_scenario
 from hvacsim.scenario import ControllerConfig, Scenario, load_scenario
 
@@ -93,18 +94,6 @@ def parse_controllers(text: str | Iterable[str]) -> list[Variant]:
         if any(v.name == name for v in out):
             raise ControllerListError(f"--controllers: {name!r} is listed twice")
         out.append(Variant(name, *known[name]))
-    return out
-
-
-def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    """Nested dicts flattened to dotted keys: {'a': {'b': 1}} → {'a.b': 1}."""
-    out: dict[str, Any] = {}
-    for key, val in d.items():
-        name = f"{prefix}{key}"
-        if isinstance(val, dict):
-            out.update(flatten(val, f"{name}."))
-        else:
-            out[name] = val
     return out
 
 
@@ -233,10 +222,6 @@ def run_comparison(
     results.write_atomic(out / COMPARISON_CSV, table.to_csv(index=False))
     from hvacsim import plotting
 
-    figure = plotting.save_comparison_figure(
-        out / COMPARISON_FIGURE,
-        traces,
-        tz=first.time.timezone,
-        currency=first.tariff.currency,
-    )
+    fig = plotting.comparison_figure(traces, tz=first.time.timezone, currency=first.tariff.currency)
+    figure = plotting.save_figure(fig, out / COMPARISON_FIGURE)
     return ComparisonResult(out, table, runs, figure)

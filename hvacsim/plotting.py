@@ -7,15 +7,16 @@ Computation modules never import this one. Times are shown in the scenario's loc
 
 from __future__ import annotations
 
-import os
+import io
 import re
-import tempfile
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
 import yaml
+
+from hvacsim.io import results
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -213,16 +214,27 @@ def _read_csv(path: Path) -> pd.DataFrame:
     return df
 
 
-def _save_png(fig: Figure, path: Path) -> None:
-    """Save through a temporary file in the same folder and a rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
-    os.close(fd)
-    try:
-        fig.savefig(tmp, dpi=DPI, format="png")
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+def save_figure(fig: Figure, path: Path | str) -> Path:
+    """Save a figure as a PNG file, atomically, and free it.
+
+    Parameters
+    ----------
+    fig
+        A figure drawn by this module; it is cleared afterwards.
+    path
+        Where to write the PNG file (its folder must exist).
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    path = Path(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, dpi=DPI, format="png")
+    results.write_atomic(path, buf.getvalue())
+    fig.clear()  # not registered with pyplot, so this frees it
+    return path
 
 
 def save_run_figures(run_dir: Path | str) -> list[Path]:
@@ -241,12 +253,9 @@ def save_run_figures(run_dir: Path | str) -> list[Path]:
         hvac_figure(trace, tz),
         power_figure(trace, tz, currency=(cfg.get("tariff") or {}).get("currency")),
     ]
-    paths = []
-    for fig, name in zip(figures, FIGURE_FILES, strict=True):
-        _save_png(fig, run_dir / name)
-        fig.clear()  # not registered with pyplot, so this frees it
-        paths.append(run_dir / name)
-    return paths
+    return [
+        save_figure(fig, run_dir / name) for fig, name in zip(figures, FIGURE_FILES, strict=True)
+    ]
 
 
 def comparison_figure(
@@ -287,20 +296,6 @@ def comparison_figure(
     ax_p.set_xlabel("")
     ax_t.set_title("Controllers compared on the same true disturbances")
     return fig
-
-
-def save_comparison_figure(
-    path: Path | str,
-    traces: dict[str, pd.DataFrame],
-    tz: str = "UTC",
-    currency: str | None = None,
-) -> Path:
-    """Draw :func:`comparison_figure` and save it as a PNG file at ``path`` (atomically)."""
-    path = Path(path)
-    fig = comparison_figure(traces, tz, currency)
-    _save_png(fig, path)
-    fig.clear()
-    return path
 
 
 def sweep_figure(
@@ -347,19 +342,19 @@ def sweep_figure(
     return fig
 
 
-def save_sweep_figure(
-    path: Path | str,
-    table: pd.DataFrame,
-    x: str,
-    metric: str = "total_cost",
-    lines: str | None = None,
-    *,
-    title: str | None = None,
-    unit: str | None = None,
-) -> Path:
-    """Draw :func:`sweep_figure` and save it as a PNG file at ``path`` (atomically)."""
-    path = Path(path)
-    fig = sweep_figure(table, x, metric, lines, title=title, unit=unit)
-    _save_png(fig, path)
-    fig.clear()
-    return path
+def save_sweep_figure(path: Path | str, table: pd.DataFrame, x: str, **options: Any) -> Path:
+    """Draw :func:`sweep_figure` and save it as a PNG file at ``path`` (atomically).
+
+    Parameters
+    ----------
+    path
+        Where to write the PNG file.
+    table, x, **options
+        The arguments of :func:`sweep_figure`.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
+    return save_figure(sweep_figure(table, x, **options), path)

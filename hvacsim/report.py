@@ -12,13 +12,13 @@ from __future__ import annotations
 import base64
 import html
 import json
-import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import yaml
+
+from hvacsim.io import results
+from hvacsim.io.tables import CellStyle, cell_text
 
 REPORT = "report.html"
 FIGURES = (
@@ -69,18 +69,16 @@ figcaption { color: #555; font-size: 0.9em; }
 """
 
 
+def _real(value: float) -> str:
+    return f"{value:.4f}" if abs(value) < 1e5 else f"{value:.4g}"
+
+
+# a KPI value as shown in the page: a dash for a missing one, 4 decimals
+_SHOWN = CellStyle(missing="–", true="yes", false="no", real=_real, other=str)
+
+
 def _fmt(value: Any) -> str:
-    if value is None:
-        return "–"
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    if isinstance(value, int):
-        return str(value)
-    if isinstance(value, float):
-        if math.isnan(value):
-            return "–"
-        return f"{value:.4f}" if abs(value) < 1e5 else f"{value:.4g}"
-    return str(value)
+    return cell_text(value, _SHOWN)
 
 
 def _table(rows: list[tuple[str, str]], header: tuple[str, str] | None = None) -> str:
@@ -287,12 +285,5 @@ def write_report(run_dir: Path | str) -> Path:
     run_dir = Path(run_dir)
     text = render_report(run_dir)
     path = run_dir / REPORT
-    fd, tmp = tempfile.mkstemp(dir=run_dir, prefix=f".{REPORT}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    results.write_atomic(path, text)
     return path

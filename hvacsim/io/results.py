@@ -7,6 +7,7 @@ Every file but the streamed trace is written atomically (temporary file + rename
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 import os
@@ -67,15 +68,17 @@ def write_checkpoint(out: Path, arrays: dict[str, np.ndarray]) -> None:
 
     Written after every step, so it is not forced to disk (no fsync): a killed process
     loses nothing, only a crash of the machine itself can lose the last steps.
+
+    Parameters
+    ----------
+    out
+        The run folder; the checkpoint is ``out / CHECKPOINT``.
+    arrays
+        The loop's state, by name (:meth:`ClosedLoop.checkpoint`).
     """
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{CHECKPOINT}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, **arrays)
-        os.replace(tmp, out / CHECKPOINT)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    buf = io.BytesIO()
+    np.savez(buf, **arrays)
+    write_atomic(Path(out) / CHECKPOINT, buf.getvalue(), fsync=False)
 
 
 def remove_checkpoint(out: Path) -> None:
@@ -114,27 +117,39 @@ def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
         )
     kept = b"\n".join([header, *rows[:steps]]) + b"\n"
     if kept != raw:
-        write_atomic_bytes(out / TRACE, kept)
+        write_atomic(out / TRACE, kept)
     return saved, steps
 
 
-def write_atomic_bytes(path: Path, data: bytes) -> None:
-    """Write bytes to ``path`` through a temporary file in the same folder and a rename."""
-    fd, tmp = tempfile.mkstemp(dir=Path(path).parent, prefix=f".{Path(path).name}.", suffix=".tmp")
+def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> None:
+    """Write a file atomically: through a temporary file in the same folder and a rename.
+
+    Readers see either the previous file or the whole new one, never a part; if writing
+    fails the temporary file is removed and the previous file is left as it was.
+
+    Parameters
+    ----------
+    path
+        The file to write (its folder must exist).
+    data
+        The content: text is encoded as UTF-8, bytes are written as they are.
+    fsync
+        Force the content to disk before the rename, so that it survives a crash of the
+        machine too (not only of the process). Off for files rewritten at every step.
+    """
+    path = Path(path)
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
+            fh.write(raw)
+            if fsync:
+                fh.flush()
+                os.fsync(fh.fileno())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-
-
-def write_atomic(path: Path, text: str) -> None:
-    """Write text to ``path`` through a temporary file in the same folder and a rename."""
-    write_atomic_bytes(path, text.encode("utf-8"))
 
 
 def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:

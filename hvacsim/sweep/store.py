@@ -13,13 +13,13 @@ import csv
 import io
 import json
 import logging
-import math
 import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from hvacsim.io import results
+from hvacsim.io.tables import cell_text, flatten
 from hvacsim.sweep.spec import FIXED_COLUMNS, Case, PivotSpec, display
 
 CASES = "cases"
@@ -94,7 +94,7 @@ def write_case(
     _clear(folder)
     files = {**_safe(files), results.RESOLVED: resolved_yaml.encode("utf-8")}
     for name, content in files.items():
-        results.write_atomic_bytes(folder / name, content)
+        results.write_atomic(folder / name, content)
     marker = {**done, "files": {name: len(content) for name, content in sorted(files.items())}}
     results.write_json(folder / DONE, marker)
 
@@ -104,7 +104,7 @@ def write_failed_case(folder: Path, files: dict[str, bytes], error: str, tb: str
     folder.mkdir(parents=True, exist_ok=True)
     _clear(folder)
     for name, content in _safe(files).items():
-        results.write_atomic_bytes(folder / name, content)
+        results.write_atomic(folder / name, content)
     results.write_atomic(folder / ERROR, f"{error}\n\n{tb}".rstrip() + "\n")
 
 
@@ -113,30 +113,6 @@ def read_kpis(folder: Path) -> dict[str, Any]:
 
 
 # ----------------------------------------------------------------------- summary
-def flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    """Nested dicts to dotted keys: {"a": {"b": 1}} -> {"a.b": 1}."""
-    out: dict[str, Any] = {}
-    for k, v in d.items():
-        key = f"{prefix}{k}"
-        if isinstance(v, dict):
-            out.update(flatten(v, key + "."))
-        else:
-            out[key] = v
-    return out
-
-
-def _cell(v: Any) -> str:
-    if v is None:
-        return ""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return "" if math.isnan(v) else repr(v)
-    if isinstance(v, int | str):
-        return str(v)
-    return json.dumps(v, separators=(",", ":"), default=str)
-
-
 def summary_rows(
     cases: Sequence[Case],
     states: dict[str, dict[str, Any]],
@@ -183,7 +159,7 @@ def write_summary(path: Path, columns: Sequence[str], rows: Sequence[dict[str, A
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)
     for r in rows:
-        w.writerow([_cell(r.get(c)) for c in columns])
+        w.writerow([cell_text(r.get(c)) for c in columns])
     results.write_atomic(path, buf.getvalue())
 
 
