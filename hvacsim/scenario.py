@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import datetime as _dt
 import difflib
+import functools
 import logging
 import math
 import re
@@ -29,6 +30,7 @@ from pydantic import (
     field_validator,
     model_validator,
 )
+from pydantic_core import ErrorDetails
 
 from hvacsim.errors import ScenarioError
 
@@ -42,13 +44,45 @@ NonNegFloat = Annotated[float, Field(ge=0)]
 Fraction = Annotated[float, Field(ge=0, le=1)]
 
 
-class KeyedError(ValueError):
-    """A validation error of a model-level check that knows which key (relative to the
-    model being validated, dotted, list positions as numbers) is at fault."""
+class DataFileMarker:
+    """Mark of a scenario field whose value names a data file.
 
-    def __init__(self, key: str, message: str) -> None:
+    The value is a path, relative to the scenario file in YAML and absolute once loaded.
+    :func:`data_file_keys` finds the marked fields; the loader's and the sweep's path
+    resolution, the sweep's scenario hash and the files sent to remote workers all
+    follow it.
+    """
+
+    def __repr__(self) -> str:
+        """Name the marker as it is imported."""
+        return "DATA_FILE"
+
+
+DATA_FILE = DataFileMarker()
+DataFile = Annotated[str, DATA_FILE]
+"""A path to a data file (CSV, EPW): give a field this type to make it one."""
+
+_CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
+
+
+class KeyedError(ValueError):
+    """A validation error of a model-level check that knows which key is at fault.
+
+    The key is relative to the model being validated: dotted text (list positions as
+    numbers), or a tuple of its parts when a part holds a dot itself (a sweep's
+    ``grid.<dotted key>``).
+    """
+
+    def __init__(self, key: str | tuple[str | int, ...], message: str) -> None:
         self.key = key
         super().__init__(message)
+
+    @property
+    def parts(self) -> tuple[str | int, ...]:
+        """The key as a tuple of mapping keys and list positions."""
+        if isinstance(self.key, tuple):
+            return self.key
+        return tuple(int(p) if p.isdigit() else p for p in self.key.split("."))
 
 
 class YamlLoader(yaml.SafeLoader):
@@ -343,7 +377,7 @@ class OccupancyConfig(_Model):
     occupied: list[list[str]] | None = Field(
         None, description="occupied intervals of each day [HH:MM, HH:MM] (or csv)"
     )
-    csv: str | None = Field(
+    csv: DataFile | None = Field(
         None,
         description="CSV with columns time, occupied: the occupied fraction of each sample "
         "(0/1 or in between; mean over the step) instead of daily intervals",
@@ -355,7 +389,7 @@ class OccupancyConfig(_Model):
         description="internal heat gains Q_int when occupied and unoccupied [W] "
         "(blended by the occupied fraction)",
     )
-    internal_gain_csv: str | None = Field(
+    internal_gain_csv: DataFile | None = Field(
         None, description="CSV with columns time, internal_gain_w [W] instead of internal_gain_w"
     )
 
@@ -404,13 +438,13 @@ class WeatherConfig(_Model):
     builtin: Literal["paper-summer-day"] | None = Field(
         None, description="built-in daily profile (repeats every day)"
     )
-    csv: str | None = Field(
+    csv: DataFile | None = Field(
         None,
         description="CSV with columns time, outdoor_temp_c [°C], solar_w_m2 (global horizontal "
         "irradiance, W/m2) and optionally dni_w_m2, dhi_w_m2 [W/m2] and wind_speed_m_s [m/s]; "
         "time-zone-aware times (docs/inputs.md)",
     )
-    epw: str | None = Field(
+    epw: DataFile | None = Field(
         None,
         description="EnergyPlus weather file (EPW, hourly): dry-bulb temperature [°C], "
         "GHI/DNI/DHI [W/m2] and wind speed [m/s], read with pvlib (docs/inputs.md)",
@@ -438,7 +472,7 @@ class TariffConfig(_Model):
     tou: list[list[Any]] | None = Field(
         None, description="[start, end, price per kWh] covering 00:00–24:00 [currency/kWh]"
     )
-    csv: str | None = Field(
+    csv: DataFile | None = Field(
         None,
         description="CSV with columns time, price_per_kwh [currency/kWh]: real-time energy "
         "prices (mean over each step) instead of tou",
@@ -503,7 +537,7 @@ class LoadsConfig(_Model):
     inflexible_kw: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
         None, description="inflexible electric load by occupancy [kW]"
     )
-    csv: str | None = Field(None, description="CSV with columns time, load_kw")
+    csv: DataFile | None = Field(None, description="CSV with columns time, load_kw")
 
     @model_validator(mode="after")
     def _one(self) -> LoadsConfig:
@@ -543,7 +577,7 @@ class PVConfig(_Model):
     rated_kw: NonNegFloat = Field(
         description="P_pv,rated: DC nameplate power at 1000 W/m2 and 25 °C cells [kW]"
     )
-    csv: str | None = Field(
+    csv: DataFile | None = Field(
         None, description="CSV with columns time, pv_kw: a PV power profile used instead of α"
     )
     model: Literal["paper", "pvwatts"] = Field(
@@ -950,31 +984,61 @@ def _line_index(text: str) -> dict[tuple, int]:
     return out
 
 
-def _fields_at(loc: tuple) -> list[str]:
-    """Names of the fields allowed in the mapping at ``loc`` of a Scenario."""
-    cls: Any = Scenario
+def _unwrap(annotation: Any) -> Any:
+    """Return ``annotation`` without Annotated and Optional (None for a wider union)."""
+    while get_origin(annotation) is not None and get_origin(annotation) not in _CONTAINERS:
+        if get_origin(annotation) is Annotated:
+            annotation = get_args(annotation)[0]
+            continue
+        args = [a for a in get_args(annotation) if a is not type(None)]
+        if get_origin(annotation) is Literal or len(args) != 1:
+            return None
+        annotation = args[0]
+    return annotation
+
+
+def _fields_at(loc: tuple, model: type[BaseModel] | None = None) -> list[str]:
+    """Return the names of the fields allowed in the mapping at ``loc`` of a ``model``.
+
+    ``model`` defaults to :class:`Scenario`; the path steps through model fields, list
+    positions and the values of mappings.
+    """
+    ann: Any = Scenario if model is None else model
     for part in loc:
-        if not (isinstance(cls, type) and issubclass(cls, BaseModel)):
+        ann = _unwrap(ann)
+        if isinstance(ann, type) and issubclass(ann, BaseModel) and part in ann.model_fields:
+            ann = ann.model_fields[part].annotation
+        elif get_origin(ann) is list and isinstance(part, int):
+            ann = get_args(ann)[0]
+        elif get_origin(ann) is dict:
+            ann = get_args(ann)[1]
+        else:
             return []
-        if part not in cls.model_fields:
-            return []
-        ann = cls.model_fields[part].annotation
-        while get_origin(ann) is not None:  # unwrap Optional / dict values
-            args = [a for a in get_args(ann) if a is not type(None)]
-            if get_origin(ann) is dict:
-                return []
-            ann = args[0] if args else None
-        cls = ann
-    if isinstance(cls, type) and issubclass(cls, BaseModel):
-        return list(cls.model_fields)
+    ann = _unwrap(ann)
+    if isinstance(ann, type) and issubclass(ann, BaseModel):
+        return list(ann.model_fields)
     return []
 
 
-def _format_error(err: dict, file: str | None, lines: dict[tuple, int]) -> ScenarioError:
-    loc = tuple(p for p in err["loc"] if not (isinstance(p, str) and p.startswith("function-")))
+def _format_error(
+    err: ErrorDetails,
+    file: str | None,
+    lines: dict[tuple, int],
+    model: type[BaseModel] | None = None,
+) -> ScenarioError:
+    """Turn one pydantic error of validating ``model`` into a ScenarioError.
+
+    The error names the file, the key path, its YAML line (from :func:`_line_index`) and,
+    for an unknown key, the closest allowed one. ``model`` defaults to :class:`Scenario`.
+    """
+    loc = tuple(
+        p
+        for p in err["loc"]
+        if not (isinstance(p, str) and (p.startswith("function-") or p == "[key]"))
+    )  # pydantic's steps into validators and to a mapping's key are not key path parts
     cause = (err.get("ctx") or {}).get("error")
     if isinstance(cause, KeyedError):
-        loc += tuple(int(p) if p.isdigit() else p for p in cause.key.split("."))
+        loc += cause.parts
     key = ".".join(str(p) for p in loc)
     line = None
     for n in range(len(loc), -1, -1):
@@ -983,7 +1047,7 @@ def _format_error(err: dict, file: str | None, lines: dict[tuple, int]) -> Scena
             break
     kind = err["type"]
     if kind == "extra_forbidden":
-        allowed = _fields_at(loc[:-1])
+        allowed = _fields_at(loc[:-1], model)
         close = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
         hint = f" — did you mean '{close[0]}'?" if close else ""
         msg = (
@@ -998,6 +1062,41 @@ def _format_error(err: dict, file: str | None, lines: dict[tuple, int]) -> Scena
     return ScenarioError(msg, file=file, key=key or None, line=line)
 
 
+def validation_error(
+    exc: ValidationError,
+    *,
+    file: str | None,
+    lines: dict[tuple, int],
+    model: type[BaseModel] | None = None,
+) -> ScenarioError:
+    """Turn a pydantic ValidationError of ``model`` into one ScenarioError.
+
+    Parameters
+    ----------
+    exc:
+        The error of ``model.model_validate``.
+    file:
+        The file that was validated.
+    lines:
+        Its key paths' lines (:func:`_line_index`).
+    model:
+        The model that was validated (default :class:`Scenario`): its fields are the
+        suggestions for an unknown key.
+
+    Returns
+    -------
+    ScenarioError
+        The first problem (its file, key and line), then up to five more, one ``also:``
+        line each.
+    """
+    errors = [_format_error(e, file, lines, model) for e in exc.errors()]
+    first = errors[0]
+    if len(errors) > 1:
+        more = "\n".join(f"  also: {e}" for e in errors[1:6])
+        first = ScenarioError(f"{first.message}\n{more}", file=file, key=first.key, line=first.line)
+    return first
+
+
 def validate_data(data: Any, *, file: str | None = None, text: str | None = None) -> Scenario:
     """Validate raw scenario data (as loaded from YAML) into a :class:`Scenario`."""
     if not isinstance(data, dict):
@@ -1009,14 +1108,7 @@ def validate_data(data: Any, *, file: str | None = None, text: str | None = None
         return Scenario.model_validate(data)
     except ValidationError as exc:
         lines = _line_index(text) if text else {}
-        errors = [_format_error(e, file, lines) for e in exc.errors()]
-        first = errors[0]
-        if len(errors) > 1:
-            more = "\n".join(f"  also: {e}" for e in errors[1:6])
-            first = ScenarioError(
-                f"{first.message}\n{more}", file=file, key=first.key, line=first.line
-            )
-        raise first from None
+        raise validation_error(exc, file=file, lines=lines) from None
 
 
 def read_yaml(path: str | Path) -> tuple[Any, str]:
@@ -1053,20 +1145,85 @@ def read_yaml(path: str | Path) -> tuple[Any, str]:
     return data, text
 
 
-def _resolve_paths(data: dict, base: Path) -> None:
-    """Make CSV paths absolute, relative to the scenario file's folder."""
-    keys = {
-        "weather": ("csv", "epw"),
-        "loads": ("csv",),
-        "pv": ("csv",),
-        "tariff": ("csv",),
-        "occupancy": ("csv", "internal_gain_csv"),
-    }
-    for section, names in keys.items():
-        sec = data.get(section)
-        for name in names:
-            if isinstance(sec, dict) and isinstance(sec.get(name), str):
-                sec[name] = str((base / sec[name]).resolve())
+def _file_paths(annotation: Any, where: str) -> list[tuple[str, ...]]:
+    """Return the key paths of the data files that a value of type ``annotation`` holds.
+
+    The paths are relative to the value: ``[()]`` for :data:`DataFile` itself, the
+    fields' paths for a model, the members' for a union (``DataFile | None``,
+    ``PVConfig | None``).
+    """
+    if get_origin(annotation) is Annotated:
+        if any(m is DATA_FILE for m in annotation.__metadata__):
+            return [()]
+        return _file_paths(get_args(annotation)[0], where)
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        out: list[tuple[str, ...]] = []
+        for name, info in annotation.model_fields.items():
+            here = f"{annotation.__name__}.{name}"
+            if any(m is DATA_FILE for m in info.metadata):  # pydantic unwraps a bare DataFile
+                out.append((name,))
+            out += [(name, *rest) for rest in _file_paths(info.annotation, here)]
+        return out
+    if get_origin(annotation) in _CONTAINERS:
+        if any(_file_paths(a, where) for a in get_args(annotation)):
+            raise TypeError(
+                f"{where}: a DataFile inside a mapping or list has no fixed key path, "
+                "so no resolution, hashing or transfer would find it"
+            )
+        return []
+    return list(dict.fromkeys(p for a in get_args(annotation) for p in _file_paths(a, where)))
+
+
+@functools.cache
+def data_file_keys(model: type[BaseModel] | None = None) -> tuple[str, ...]:
+    """Return the dotted key path of every field marked :data:`DataFile`.
+
+    The fields are those of ``model`` (default :class:`Scenario`) and, recursively, of
+    the models its fields hold (also optional ones such as ``pv``), in field order.
+    A data file inside a mapping or a list (``building.nodes.<name>.x``) has no fixed key
+    path; such a field is refused with a TypeError rather than left out.
+    """
+    model = Scenario if model is None else model
+    return tuple(".".join(p) for p in _file_paths(model, model.__name__))
+
+
+def value_at(data: Any, key: str) -> Any:
+    """Return the value at a dotted key path of raw scenario data or of a model.
+
+    None if a part of the path is missing. ``data`` is a mapping (raw YAML data) or a
+    validated model such as a :class:`Scenario`.
+    """
+    for part in key.split("."):
+        if isinstance(data, dict):
+            data = data.get(part)
+        elif isinstance(data, BaseModel):
+            data = getattr(data, part, None)
+        else:
+            return None
+    return data
+
+
+def resolve_data_paths(data: dict[str, Any], folder: Path, *, relative_only: bool = False) -> None:
+    """Make the path of every data file of raw scenario data absolute, in place.
+
+    The data files are those at :func:`data_file_keys`; relative paths are relative to
+    ``folder``. Values that are not text are left for validation to refuse.
+
+    Parameters
+    ----------
+    data:
+        Raw scenario data (as read from YAML, overrides applied).
+    folder:
+        The folder that relative paths are relative to.
+    relative_only:
+        Leave absolute paths as they are (else they are normalised, symbolic links
+        resolved).
+    """
+    for key in data_file_keys():
+        value = value_at(data, key)
+        if not isinstance(value, str) or (relative_only and Path(value).is_absolute()):
+            continue
+        assign(data, key, str((folder / value).resolve()))
 
 
 def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
@@ -1083,7 +1240,7 @@ def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
             set_override(data, item)
         except ScenarioError as exc:
             raise ScenarioError(exc.message, file=str(path), key=exc.key) from None
-    _resolve_paths(data, Path(path).resolve().parent)
+    resolve_data_paths(data, Path(path).resolve().parent)
     return validate_data(data, file=str(path), text=text)
 
 

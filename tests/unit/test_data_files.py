@@ -1,0 +1,114 @@
+"""The DataFile marker: which scenario keys name data files, and the loader's paths."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from hvacsim.scenario import (
+    DataFile,
+    _Model,
+    data_file_keys,
+    load_scenario,
+    resolve_data_paths,
+    value_at,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+SMOKE = ROOT / "scenarios" / "smoke.yaml"
+
+# Written out by hand (docs/inputs.md), not derived from the schema.
+DATA_FILE_KEYS = {
+    "weather.csv",
+    "weather.epw",
+    "loads.csv",
+    "pv.csv",
+    "tariff.csv",
+    "occupancy.csv",
+    "occupancy.internal_gain_csv",
+}
+
+# --set overrides that make the smoke scenario read a data file at each key ({path})
+USES = {
+    "weather.csv": ["weather={{csv: {path}}}"],
+    "weather.epw": ["weather={{epw: {path}}}"],
+    "loads.csv": ["loads={{csv: {path}}}"],
+    "pv.csv": ["pv.csv={path}"],
+    "tariff.csv": ["tariff={{csv: {path}}}"],
+    "occupancy.csv": ["occupancy.occupied=null", "occupancy.csv={path}"],
+    "occupancy.internal_gain_csv": [
+        "occupancy.internal_gain_w=null",
+        "occupancy.internal_gain_csv={path}",
+    ],
+}
+
+
+def uses(key: str, path: str | Path) -> list[str]:
+    """The overrides that point ``key`` of the smoke scenario at ``path``."""
+    return [o.format(path=path) for o in USES[key]]
+
+
+def test_the_marker_finds_exactly_the_seven_data_file_keys():
+    keys = data_file_keys()
+    assert len(keys) == len(set(keys)) == 7
+    assert set(keys) == DATA_FILE_KEYS
+    assert set(USES) == DATA_FILE_KEYS
+
+
+def test_the_walk_enters_optional_and_nested_models_and_refuses_containers():
+    class Inner(_Model):
+        path: DataFile
+        other: DataFile | None = None
+        number: float = 0.0
+
+    class Middle(_Model):
+        inner: Inner | None = None
+
+    class Outer(_Model):
+        top: DataFile | None = None
+        middle: Middle
+        name: str = ""
+
+    assert data_file_keys(Outer) == ("top", "middle.inner.path", "middle.inner.other")
+
+    class InAMapping(_Model):
+        items: dict[str, Inner]
+
+    with pytest.raises(TypeError, match="InAMapping.items"):
+        data_file_keys(InAMapping)
+
+
+@pytest.mark.parametrize("key", sorted(DATA_FILE_KEYS))
+def test_load_scenario_reads_every_data_file_relative_to_the_scenario_file(
+    tmp_path, monkeypatch, key
+):
+    folder = tmp_path / "scenario"
+    folder.mkdir()
+    (folder / "s.yaml").write_text(SMOKE.read_text(), encoding="utf-8")
+    monkeypatch.chdir(tmp_path)  # not the scenario's folder
+    sc = load_scenario("scenario/s.yaml", uses(key, "data/f.csv"))
+    assert value_at(sc, key) == str(folder.resolve() / "data" / "f.csv")
+    others = DATA_FILE_KEYS - {key}
+    assert all(value_at(sc, k) is None for k in others)
+
+
+def test_resolve_data_paths_leaves_absolute_paths_and_non_text_alone(tmp_path):
+    data = {
+        "weather": {"csv": "w.csv"},
+        "loads": {"csv": str(tmp_path / "x" / ".." / "l.csv")},
+        "pv": None,
+        "tariff": {"csv": 3},
+        "occupancy": {"csv": "o.csv", "internal_gain_csv": None},
+    }
+    resolve_data_paths(data, tmp_path, relative_only=True)
+    assert data == {
+        "weather": {"csv": str((tmp_path / "w.csv").resolve())},
+        "loads": {"csv": str(tmp_path / "x" / ".." / "l.csv")},
+        "pv": None,
+        "tariff": {"csv": 3},
+        "occupancy": {"csv": str((tmp_path / "o.csv").resolve()), "internal_gain_csv": None},
+    }
+    resolve_data_paths(data, Path("/elsewhere"))
+    assert data["loads"]["csv"] == str((tmp_path / "l.csv").resolve())
+    assert data["weather"]["csv"] == str((tmp_path / "w.csv").resolve())
