@@ -94,9 +94,12 @@ bench:
 bench-year:
 	$(PY) benchmarks/year.py $(BENCH_ARGS)
 
+# ruff: style, imports and numpydoc docstrings (pyproject.toml [tool.ruff]);
+# mypy: types of hvacsim/ ([tool.mypy]). Both come with the dev extra.
 lint:
 	$(VENV)/bin/ruff check hvacsim tests
 	$(VENV)/bin/ruff format --check hvacsim tests
+	$(VENV)/bin/mypy
 
 format:
 	$(VENV)/bin/ruff format hvacsim tests

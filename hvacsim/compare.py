@@ -60,7 +60,7 @@ class Variant:
     forecast: str | None
 
     def overrides(self) -> list[str]:
-        """The ``--set`` assignments that turn the scenario into this variant."""
+        """Return the ``--set`` assignments that turn the scenario into this variant."""
         out = [f"controller.kind={self.kind}"]
         if self.forecast is not None:
             out.append(f"controller.forecast={self.forecast}")
@@ -75,7 +75,23 @@ def _known() -> dict[str, tuple[str, str | None]]:
 
 
 def parse_controllers(text: str | Iterable[str]) -> list[Variant]:
-    """Parse 'nl-empc,linear-mpc,thermostat,nl-empc-perfect' into variants, in order."""
+    """Parse 'nl-empc,linear-mpc,thermostat,nl-empc-perfect' into variants, in order.
+
+    Parameters
+    ----------
+    text
+        The comma-separated list of ``--controllers``, or its names one by one.
+
+    Returns
+    -------
+    list of Variant
+        One per name, in the order given.
+
+    Raises
+    ------
+    ControllerListError
+        If the list is empty, names an unknown controller or repeats one.
+    """
     names = text.split(",") if isinstance(text, str) else list(text)
     names = [n.strip() for n in names if n.strip()]
     known = _known()
@@ -98,8 +114,23 @@ def parse_controllers(text: str | Iterable[str]) -> list[Variant]:
 
 
 def comparison_table(kpis: dict[str, dict[str, Any]], reference: str | None) -> pd.DataFrame:
-    """One row per controller (in the order given): flattened KPIs and the change
-    against ``reference`` (see the module docstring); NaN without a reference."""
+    """Tabulate the runs' KPIs and their change against the reference run.
+
+    Parameters
+    ----------
+    kpis
+        Each run's kpis.json, by controller name, in the order of the rows.
+    reference
+        The name of the run compared with (a thermostat), or None.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per controller: ``controller``, the flattened KPIs and the columns
+        ``cost_saving_vs_thermostat`` [currency], ``cost_saving_vs_thermostat_pct`` [%]
+        and ``discomfort_vs_thermostat_kh`` [K·h] (see the module docstring); those are
+        NaN without a reference.
+    """
     rows = []
     for name, k in kpis.items():
         rows.append({"controller": name, **flatten(k)})
@@ -122,8 +153,18 @@ def comparison_table(kpis: dict[str, dict[str, Any]], reference: str | None) -> 
 
 
 def reference_of(variants: list[Variant]) -> str | None:
-    """The thermostat run the others are compared with: 'thermostat' if listed, else the
-    first thermostat variant, else None."""
+    """Pick the thermostat run that the others are compared with.
+
+    Parameters
+    ----------
+    variants
+        The controllers of the comparison.
+
+    Returns
+    -------
+    str or None
+        'thermostat' if listed, else the first thermostat variant, else None.
+    """
     names = [v.name for v in variants]
     if REFERENCE in names:
         return REFERENCE
@@ -155,6 +196,20 @@ def check_same_truth(traces: dict[str, pd.DataFrame]) -> None:
 
 @dataclass
 class ComparisonResult:
+    """What :func:`run_comparison` wrote.
+
+    Attributes
+    ----------
+    out_dir
+        The comparison folder.
+    table
+        The content of comparison.csv (:func:`comparison_table`).
+    runs
+        Each controller's run, by name.
+    figure
+        The path of fig_comparison.png.
+    """
+
     out_dir: Path
     table: pd.DataFrame
     runs: dict[str, RunResult]
@@ -162,15 +217,37 @@ class ComparisonResult:
 
 
 def default_out_dir(scenario: Scenario) -> Path:
+    """Return the comparison folder used without ``--out``: results/<name>-comparison."""
     return Path("results") / f"{scenario.name}-comparison"
 
 
 def load_variants(
     path: Path | str, variants: list[Variant], overrides: Iterable[str] = ()
 ) -> dict[str, Scenario]:
-    """Each variant's scenario, validated, and its controller built once as a check of the
-    settings that only a controller checks (set-point, operating point) before anything
-    runs."""
+    """Load and check each variant's scenario before anything runs.
+
+    Each scenario is validated and its controller built once, as a check of the settings
+    that only a controller checks (set-point, operating point).
+
+    Parameters
+    ----------
+    path
+        The scenario file.
+    variants
+        The controllers to compare.
+    overrides
+        ``--set`` assignments applied to every variant, before its own.
+
+    Returns
+    -------
+    dict
+        Each variant's :class:`~hvacsim.scenario.Scenario`, by name.
+
+    Raises
+    ------
+    ScenarioError
+        If a variant's scenario or controller settings are invalid (naming ``path``).
+    """
     from hvacsim.controllers import make_controller
     from hvacsim.simulate import structure_of
 
@@ -198,9 +275,34 @@ def run_comparison(
 ) -> ComparisonResult:
     """Run ``variants`` on the scenario file ``path`` and write the comparison.
 
-    overrides: ``--set`` assignments applied to every variant (before its own);
-    plots: draw each run's figures too (the comparison figure is always drawn);
-    on_run(name, i, n) is called before run i of n, on_done(name, result) after it.
+    Parameters
+    ----------
+    path
+        The scenario file.
+    variants
+        The controllers to compare, in the order of the runs and of the table.
+    out_dir
+        The comparison folder; default :func:`default_out_dir`.
+    overrides
+        ``--set`` assignments applied to every variant (before its own).
+    force
+        Overwrite a previous comparison (only hvacsim's own files) in ``out_dir``.
+    plots
+        Draw each run's figures too (the comparison figure is always drawn).
+    on_run
+        Called as ``on_run(name, i, n)`` before run i (0-based) of n.
+    on_done
+        Called as ``on_done(name, result)`` after each run.
+
+    Returns
+    -------
+    ComparisonResult
+        The folder, the table, the runs and the figure.
+
+    Raises
+    ------
+    OutputExistsError
+        If ``out_dir`` holds a previous comparison and ``force`` is not set.
     """
     scenarios = load_variants(path, variants, list(overrides))
     first = scenarios[variants[0].name]

@@ -12,13 +12,13 @@ class ScenarioError(HvacsimError, ValueError):
 
     Parameters
     ----------
-    message:
+    message
         What was expected and what was found.
-    file:
+    file
         The file at fault, if known.
-    key:
+    key
         Dotted key path inside the scenario, if known (e.g. ``battery.soc_min``).
-    line:
+    line
         1-based line of the key in ``file``, where the loader knows it.
     """
 
@@ -37,6 +37,7 @@ class ScenarioError(HvacsimError, ValueError):
         super().__init__(str(self))
 
     def __str__(self) -> str:
+        """Return ``file:line, key 'a.b': message``, leaving out the parts not known."""
         where = []
         if self.file:
             where.append(f"{self.file}" + (f":{self.line}" if self.line else ""))

@@ -20,12 +20,12 @@ APERTURE_M2 = {"n": 0.6, "e": 0.9, "s": 0.9, "w": 0.9, "ceiling": 2.5, "room": 4
 
 
 def room_name(i: int) -> str:
-    """Node (and zone) name of room ``i`` (0-based) of a row."""
+    """Return the node (and zone) name of room ``i`` (0-based) of a row."""
     return f"room_{i}"
 
 
 def shared_wall_name(i: int) -> str:
-    """Node name of the wall between room ``i`` and room ``i + 1``."""
+    """Return the node name of the wall between room ``i`` and room ``i + 1``."""
     return f"wall_{i}_{i + 1}"
 
 
@@ -38,7 +38,7 @@ def row_of_rooms(
     battery: bool = True,
     pv: bool = True,
 ) -> dict[str, Any]:
-    """Scenario data of ``n_zones`` rooms in a row (west to east), each with its own supply air.
+    """Build the scenario data of rooms in a row (west to east), each with its own supply air.
 
     Every room is the paper's room (scenarios/paper-occupancy-2.yaml): its own north and
     south outer walls, floor and ceiling, windows to the outdoor air. Neighbours share one
@@ -49,9 +49,30 @@ def row_of_rooms(
     What scales with n: internal gains (each room gets 1/n of them, so each has the paper
     room's), inflexible loads, ``hvac_power_max_kw`` (8 kW per room), PV (4 kW per room)
     and the battery (6 kWh and ±1.5 kW per room). Occupancy pattern 2 of the paper
-    (06:00–18:00), its TOU tariff, weather and forecast error. ``horizon``, ``start`` and
-    ``duration`` set ``controller.horizon`` and ``time``; ``battery``/``pv`` False leave
-    them out.
+    (06:00–18:00), its TOU tariff, weather and forecast error.
+
+    Parameters
+    ----------
+    n_zones
+        The number of rooms n, at least 1.
+    horizon
+        ``controller.horizon``, a duration such as ``"24h"``.
+    start
+        ``time.start``, local wall-clock time in America/Los_Angeles.
+    duration
+        ``time.duration``.
+    battery, pv
+        False leaves the battery or the PV out.
+
+    Returns
+    -------
+    dict
+        The scenario as :func:`hvacsim.scenario.validate_data` takes it.
+
+    Raises
+    ------
+    ValueError
+        If ``n_zones`` is not a positive integer.
     """
     if not isinstance(n_zones, int) or isinstance(n_zones, bool) or n_zones < 1:
         raise ValueError(f"n_zones must be a positive integer, found {n_zones!r}")

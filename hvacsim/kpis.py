@@ -21,13 +21,31 @@ def _stats(values: pd.Series) -> dict[str, float]:
 
 
 def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dict[str, Any]:
-    """KPIs of a trace with one row per step of ``dt_h`` hours.
+    """Compute the KPIs of a trace (the keys of kpis.json but the bill's).
 
     thermal_discomfort_kh is BOPTEST's: the integral over occupied time of the
     room temperature's distance outside the comfort band, summed over zones [K·h].
+
+    Parameters
+    ----------
+    trace
+        The closed loop's trace.csv, one row per step.
+    dt_h
+        The step [h].
+    zone_names
+        The zones, whose ``comfort_violation_<zone>_k`` columns are summed.
+
+    Returns
+    -------
+    dict
+        KPI name to value: energies [kWh], powers [kW], costs [currency], discomfort
+        [K·h]; ``solve_time_s``, ``ipopt_time_s`` and ``iterations`` are dicts of
+        statistics (total, median, p95, max).
     """
     occ = trace["occupied"].astype(bool).to_numpy()
-    viol = sum(trace[f"comfort_violation_{z}_k"].to_numpy(float) for z in zone_names)
+    viol = np.zeros(len(trace))  # [K], summed over zones
+    for z in zone_names:
+        viol = viol + trace[f"comfort_violation_{z}_k"].to_numpy(float)
     status = trace["solver_status"].astype(str)
     iters = pd.to_numeric(trace["iterations"], errors="coerce").dropna()
     used_pv = trace["pv_kw"] - trace["pv_curtailed_kw"]
@@ -65,7 +83,7 @@ def bill_kpis(
     demand_interval_h: float = 0.25,
     dt_h: float = 0.25,
 ) -> dict[str, Any]:
-    """The electricity bill of a trace: energy cost, demand cost and their sum.
+    """Compute the electricity bill of a trace: energy cost, demand cost and their sum.
 
     The demand of a billing period (the run, or each local calendar month) is the
     highest mean grid power over one demand interval. The schema requires the step to
@@ -73,6 +91,33 @@ def bill_kpis(
     so every interval's mean is the grid power of the step that holds it and the
     demand is the period's highest ``grid_power_kw``.
     demand_cost = demand_charge_per_kw · Σ over periods of the period's demand.
+
+    Parameters
+    ----------
+    trace
+        The closed loop's trace.csv, one row per step.
+    demand_charge_per_kw
+        The demand charge [currency/kW] per billing period.
+    billing_period
+        ``"run"`` (one period) or ``"month"`` (local calendar months).
+    timezone
+        The zone whose calendar months are the billing periods.
+    demand_interval_h
+        The interval the demand is averaged over [h].
+    dt_h
+        The step [h], a whole number of demand intervals.
+
+    Returns
+    -------
+    dict
+        ``energy_cost``, ``demand_cost``, ``total_bill`` [currency],
+        ``demand_charge_per_kw`` [currency/kW] and ``billing_periods``: per period its
+        name, ``peak_demand_kw`` [kW] and ``demand_cost`` [currency].
+
+    Raises
+    ------
+    ValueError
+        If the step is shorter than the demand interval.
     """
     if dt_h + 1e-12 < demand_interval_h:
         raise ValueError("the step must be a whole number of demand intervals")
@@ -83,7 +128,7 @@ def bill_kpis(
     else:
         t = pd.to_datetime(trace["time"], format="ISO8601", utc=True).dt.tz_convert(timezone)
         labels = t.dt.strftime("%Y-%m").to_numpy()
-    periods = []
+    periods: list[dict[str, Any]] = []  # kpis.json's billing_periods
     for label in dict.fromkeys(labels):  # in order of appearance
         sel = labels == label
         peak = float(grid[sel].max())

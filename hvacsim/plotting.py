@@ -22,12 +22,12 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-FIGURE_FILES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
+FIGURE_FILES = results.FIGURES
 DPI = 120
 
 
 def zone_names(df: pd.DataFrame) -> list[str]:
-    """Zones of a trace or plan, from its ``flow_<zone>_kg_s`` columns, in column order."""
+    """Return the zones of a trace or plan, from its ``flow_<zone>_kg_s`` columns, in order."""
     return [m.group(1) for c in df.columns if (m := re.fullmatch(r"flow_(.+)_kg_s", c))]
 
 
@@ -48,9 +48,10 @@ def _times(df: pd.DataFrame, tz: str) -> pd.DatetimeIndex:
 
 
 def _edges(t: pd.DatetimeIndex) -> pd.DatetimeIndex:
-    """Step start times and the end of the last step."""
+    """Return the step start times and the end of the last step."""
     dt = t[-1] - t[-2] if len(t) > 1 else pd.Timedelta(minutes=15)
-    return t.append(pd.DatetimeIndex([t[-1] + dt]))
+    # DatetimeIndex.append is typed as returning a plain Index
+    return pd.DatetimeIndex(t.append(pd.DatetimeIndex([t[-1] + dt])))
 
 
 def _steps(ax: Axes, t: pd.DatetimeIndex, y: pd.Series, **kw: Any) -> None:
@@ -80,9 +81,13 @@ def _format_time(ax: Axes, tz: str) -> None:
     ax.grid(True, alpha=0.3)
 
 
-def _comfort_band(ax, t, lo: pd.Series, hi: pd.Series, shown: list[pd.Series]) -> None:
-    """Shade the comfort band [°C] and fit the y-range to it and the ``shown`` series; a
-    one-sided limit is shaded to the edge of the axes."""
+def _comfort_band(
+    ax: Axes, t: pd.DatetimeIndex, lo: pd.Series, hi: pd.Series, shown: list[pd.Series]
+) -> None:
+    """Shade the comfort band [°C] and fit the y-range to it and the ``shown`` series.
+
+    A one-sided limit is shaded to the edge of the axes.
+    """
     values = pd.concat([*shown, lo, hi]).astype(float).dropna()
     ymin, ymax = (values.min(), values.max()) if len(values) else (15.0, 30.0)
     pad = max(0.5, 0.05 * (ymax - ymin))
@@ -103,8 +108,25 @@ def _comfort_band(ax, t, lo: pd.Series, hi: pd.Series, shown: list[pd.Series]) -
 def temperature_figure(
     trace: pd.DataFrame, plan: pd.DataFrame | None = None, tz: str = "UTC"
 ) -> Figure:
-    """Room temperature of each zone [°C]: closed loop (solid) vs the first solve's plan
-    (dashed), comfort band shaded, outdoor temperature [°C] as a thin grey line."""
+    """Draw the room temperature of each zone [°C]: closed loop against the first plan.
+
+    The closed loop is solid, the first solve's plan dashed, the comfort band shaded and
+    the outdoor temperature [°C] a thin grey line.
+
+    Parameters
+    ----------
+    trace
+        trace.csv (:func:`hvacsim.io.results.read_trace`).
+    plan
+        plan.csv, or None to draw the closed loop only.
+    tz
+        The time zone of the time axis (the scenario's).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (fig_temperature.png).
+    """
     fig, (ax,) = _new_figure()
     t = _times(trace, tz)
     lo, hi = trace["temp_min_c"].astype(float), trace["temp_max_c"].astype(float)
@@ -126,8 +148,23 @@ def temperature_figure(
 
 
 def hvac_figure(trace: pd.DataFrame, tz: str = "UTC") -> Figure:
-    """HVAC electric power [kW] (total, fan, chiller) and supply-air mass flow per zone
-    [kg/s], as step plots of the values held over each step; occupied periods shaded."""
+    """Draw the HVAC electric power [kW] and the supply-air mass flow of each zone [kg/s].
+
+    Power (total, fan, chiller) on top, flows below, as step plots of the values held
+    over each step; occupied periods shaded.
+
+    Parameters
+    ----------
+    trace
+        trace.csv (:func:`hvacsim.io.results.read_trace`).
+    tz
+        The time zone of the time axis (the scenario's).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (fig_hvac.png).
+    """
     fig, (ax_p, ax_f) = _new_figure(2)
     t = _times(trace, tz)
     _steps(ax_p, t, trace["hvac_power_kw"], lw=1.8, label="HVAC total")
@@ -158,9 +195,26 @@ def hvac_figure(trace: pd.DataFrame, tz: str = "UTC") -> Figure:
 
 
 def power_figure(trace: pd.DataFrame, tz: str = "UTC", currency: str | None = None) -> Figure:
-    """Hourly mean purchased grid power [kW] as bars, used PV [kW], battery power [kW]
-    (>0 charging) and state of charge [-] when there is a battery; price [currency/kWh]
-    in a small lower panel."""
+    """Draw the purchased grid power [kW] with PV, battery and the price.
+
+    Hourly mean purchased grid power [kW] as bars, used PV [kW], battery power [kW]
+    (>0 charging) and state of charge [-] when there is a battery; the price
+    [currency/kWh] in a small lower panel.
+
+    Parameters
+    ----------
+    trace
+        trace.csv (:func:`hvacsim.io.results.read_trace`).
+    tz
+        The time zone of the time axis (the scenario's).
+    currency
+        The tariff's currency, for the price axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (fig_power.png).
+    """
     fig, (ax, ax_c) = _new_figure(2, gridspec_kw={"height_ratios": [3, 1]})
     t = _times(trace, tz)
     hourly = pd.Series(trace["grid_power_kw"].astype(float).to_numpy(), index=t)
@@ -208,12 +262,6 @@ def power_figure(trace: pd.DataFrame, tz: str = "UTC", currency: str | None = No
     return fig
 
 
-def _read_csv(path: Path) -> pd.DataFrame:
-    df = pd.read_csv(path)
-    df["time"] = pd.to_datetime(df["time"], format="ISO8601", utc=True)
-    return df
-
-
 def save_figure(fig: Figure, path: Path | str) -> Path:
     """Save a figure as a PNG file, atomically, and free it.
 
@@ -238,14 +286,30 @@ def save_figure(fig: Figure, path: Path | str) -> Path:
 
 
 def save_run_figures(run_dir: Path | str) -> list[Path]:
-    """Draw the three figures of the run in ``run_dir`` and save them there as PNG files
-    (``FIGURE_FILES``, written atomically); returns their paths."""
+    """Draw the three figures of a run and save them in its folder as PNG files.
+
+    Parameters
+    ----------
+    run_dir
+        The run folder: trace.csv, and plan.csv and scenario.resolved.yaml if there.
+
+    Returns
+    -------
+    list of Path
+        The files written (``FIGURE_FILES``, each atomically).
+
+    Raises
+    ------
+    ValueError
+        If trace.csv has no rows.
+    """
     run_dir = Path(run_dir)
-    trace = _read_csv(run_dir / "trace.csv")
+    trace = results.read_trace(run_dir / results.TRACE)
     if trace.empty:
         raise ValueError(f"{run_dir / 'trace.csv'} has no rows to plot")
-    plan = _read_csv(run_dir / "plan.csv") if (run_dir / "plan.csv").exists() else None
-    resolved = run_dir / "scenario.resolved.yaml"
+    plan_csv = run_dir / results.PLAN
+    plan = results.read_trace(plan_csv) if plan_csv.exists() else None
+    resolved = run_dir / results.RESOLVED
     cfg = (yaml.safe_load(resolved.read_text(encoding="utf-8")) or {}) if resolved.exists() else {}
     tz = (cfg.get("time") or {}).get("timezone") or "UTC"
     figures = [
@@ -261,10 +325,32 @@ def save_run_figures(run_dir: Path | str) -> list[Path]:
 def comparison_figure(
     traces: dict[str, pd.DataFrame], tz: str = "UTC", currency: str | None = None
 ) -> Figure:
-    """Several runs of one scenario, one colour per run (the dict's keys, in order):
-    room temperature of each zone [°C] with the comfort band shaded (top), purchased grid
-    power [kW] as step plots of the values held over each step (middle), and the price
-    [currency/kWh] (bottom). Zones after the first are dashed, dotted, …"""
+    """Draw several runs of one scenario, one colour per run.
+
+    Room temperature of each zone [°C] with the comfort band shaded (top), purchased
+    grid power [kW] as step plots of the values held over each step (middle), and the
+    price [currency/kWh] (bottom). Zones after the first are dashed, dotted, …
+
+    Parameters
+    ----------
+    traces
+        Each run's trace.csv by name, in the order of the colours; the comfort band and
+        the price are the first run's.
+    tz
+        The time zone of the time axis (the scenario's).
+    currency
+        The tariff's currency, for the price axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (fig_comparison.png).
+
+    Raises
+    ------
+    ValueError
+        If ``traces`` is empty.
+    """
     if not traces:
         raise ValueError("no runs to compare")
     fig, (ax_t, ax_p, ax_c) = _new_figure(3, gridspec_kw={"height_ratios": [3, 2, 1]})
@@ -307,11 +393,39 @@ def sweep_figure(
     title: str | None = None,
     unit: str | None = None,
 ) -> Figure:
-    """A metric of a parameter sweep against one parameter: ``table[metric]`` over
-    ``table[x]`` (both numeric), one line per value of ``table[lines]`` (e.g. daily cost
-    [currency] against battery capacity [kWh], one line per PV rating [kW]). Rows whose
-    metric is NaN (failed cases) are left out of their line; the axis labels are the
-    column names, which carry their units."""
+    """Draw a metric of a parameter sweep against one parameter.
+
+    ``table[metric]`` over ``table[x]`` (both numeric), one line per value of
+    ``table[lines]`` (e.g. daily cost [currency] against battery capacity [kWh], one
+    line per PV rating [kW]). Rows whose metric is NaN (failed cases) are left out of
+    their line, and counted in the title; the axis labels are the column names, which
+    carry their units.
+
+    Parameters
+    ----------
+    table
+        One row per case.
+    x
+        The column on the horizontal axis.
+    metric
+        The column on the vertical axis.
+    lines
+        The column whose values make one line each, or None for one line.
+    title
+        The title; default "<metric> against <x>".
+    unit
+        Shown in brackets after ``metric`` on the vertical axis.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (a sweep's sweep.png).
+
+    Raises
+    ------
+    ValueError
+        If ``table`` lacks the column ``x`` or ``metric``.
+    """
     if x not in table or metric not in table:
         raise ValueError(f"the sweep table needs columns {x!r} and {metric!r}")
     fig, (ax,) = _new_figure()

@@ -16,9 +16,19 @@ CLOCK = [f"{h:02d}:00" for h in range(25)]
 
 
 class Draw(Protocol):
-    def uniform(self, lo: float, hi: float) -> float: ...
-    def integer(self, lo: int, hi: int) -> int: ...  # inclusive bounds
-    def choice(self, options: Sequence[Any]) -> Any: ...
+    """A source of random values: the interface that :func:`random_scenario_data` draws from."""
+
+    def uniform(self, lo: float, hi: float) -> float:
+        """Return a float drawn uniformly from [lo, hi]."""
+        ...
+
+    def integer(self, lo: int, hi: int) -> int:
+        """Return an integer drawn uniformly from lo…hi, both included."""
+        ...
+
+    def choice(self, options: Sequence[Any]) -> Any:
+        """Return one of ``options``, each equally likely."""
+        ...
 
 
 class RngDraw:
@@ -28,24 +38,42 @@ class RngDraw:
         self.rng = rng
 
     def uniform(self, lo: float, hi: float) -> float:
+        """Return a float drawn uniformly from [lo, hi)."""
         return float(self.rng.uniform(lo, hi))
 
     def integer(self, lo: int, hi: int) -> int:
+        """Return an integer drawn uniformly from lo…hi, both included."""
         return int(self.rng.integers(lo, hi + 1))
 
     def choice(self, options: Sequence[Any]) -> Any:
+        """Return one of ``options``, each equally likely."""
         return options[int(self.rng.integers(len(options)))]
 
 
 def random_scenario_data(draw: Draw, max_zones: int = 5) -> dict[str, Any]:
-    """Raw data of a valid scenario: a row of 1…max_zones rooms, each with its own
-    envelope node and supply air, neighbours sharing a wall; a random TOU tariff,
-    occupancy, loads, PV, forecast error, and (half the time) a battery."""
+    """Draw the raw data of a valid scenario.
+
+    A row of 1…``max_zones`` rooms, each with its own envelope node and supply air,
+    neighbours sharing a wall; a random TOU tariff, occupancy, loads, PV, forecast error,
+    and (half the time) a battery.
+
+    Parameters
+    ----------
+    draw
+        The source of randomness (hypothesis's or :class:`RngDraw`).
+    max_zones
+        The largest number of rooms.
+
+    Returns
+    -------
+    dict
+        The scenario as :func:`hvacsim.scenario.validate_data` takes it.
+    """
     n_zones = draw.integer(1, max_zones)
     rooms = [f"room{i}" for i in range(n_zones)]
-    nodes: dict[str, dict] = {}
-    resistances: list[list] = []
-    zones: dict[str, dict] = {}
+    nodes: dict[str, dict[str, Any]] = {}
+    resistances: list[list[Any]] = []
+    zones: dict[str, dict[str, Any]] = {}
 
     def r_k_per_w() -> float:
         return draw.uniform(0.005, 0.1)

@@ -91,7 +91,7 @@ def _table(rows: list[tuple[str, str]], header: tuple[str, str] | None = None) -
     return "\n".join(out)
 
 
-def _source(section: dict | None, keys: tuple[str, ...]) -> str:
+def _source(section: dict[str, Any] | None, keys: tuple[str, ...]) -> str:
     section = section or {}
     for k in keys:
         if section.get(k) not in (None, "", False):
@@ -101,7 +101,19 @@ def _source(section: dict | None, keys: tuple[str, ...]) -> str:
 
 
 def scenario_summary(cfg: dict[str, Any]) -> list[tuple[str, str]]:
-    """Rows (what, value) that summarise a resolved scenario."""
+    """Summarise a resolved scenario in rows (what, value).
+
+    Parameters
+    ----------
+    cfg
+        scenario.resolved.yaml as read (plain dicts); missing sections read as empty.
+
+    Returns
+    -------
+    list of tuple
+        The rows of the page's scenario table: period, controller, building, weather,
+        occupancy, comfort band, energy price, demand charge, PV and battery.
+    """
     t = cfg.get("time") or {}
     b = cfg.get("building") or {}
     occ = cfg.get("occupancy") or {}
@@ -191,7 +203,19 @@ def scenario_summary(cfg: dict[str, Any]) -> list[tuple[str, str]]:
 
 
 def kpi_rows(kpis: dict[str, Any]) -> list[tuple[str, str, str, str]]:
-    """Rows (key, label, value, unit) of the KPI table."""
+    """List the rows (key, label, value, unit) of the page's KPI table.
+
+    Parameters
+    ----------
+    kpis
+        kpis.json as read; KPIs it lacks get no row.
+
+    Returns
+    -------
+    list of tuple
+        The kpis.json key (dotted for a statistic such as ``solve_time_s.median``), its
+        label, the value as shown (4 decimals, '–' for a missing one) and its unit.
+    """
     cur = str(kpis.get("currency") or "")
     rows = []
     for key, label, unit in KPI_ROWS:
@@ -207,12 +231,12 @@ def kpi_rows(kpis: dict[str, Any]) -> list[tuple[str, str, str, str]]:
 
 
 def render_report(run_dir: Path | str) -> str:
-    """The HTML text of a run's report."""
+    """Render the HTML text of a run's report from the files of its folder."""
     run_dir = Path(run_dir)
-    resolved = run_dir / "scenario.resolved.yaml"
+    resolved = run_dir / results.RESOLVED
     cfg = yaml.safe_load(resolved.read_text(encoding="utf-8")) if resolved.exists() else {}
     cfg = cfg or {}
-    kpis_path = run_dir / "kpis.json"
+    kpis_path = run_dir / results.KPIS
     kpis = json.loads(kpis_path.read_text(encoding="utf-8")) if kpis_path.exists() else {}
     name = str(cfg.get("name") or run_dir.name)
     parts = [
@@ -281,7 +305,7 @@ def render_report(run_dir: Path | str) -> str:
 
 
 def write_report(run_dir: Path | str) -> Path:
-    """Write ``report.html`` into the run folder (temporary file + rename)."""
+    """Write ``report.html`` into the run folder, atomically; return its path."""
     run_dir = Path(run_dir)
     text = render_report(run_dir)
     path = run_dir / REPORT

@@ -31,6 +31,7 @@ as an EPW file; ``python -m hvacsim.io.epw PATH`` makes scenarios/data/paper-sum
 from __future__ import annotations
 
 import argparse
+import datetime
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,7 +46,7 @@ HEADER_LINES = 8
 
 # The 35 data fields in file order, named as pvlib.iotools.read_epw names them, with the
 # EPW's missing-value code of each (EnergyPlus Auxiliary Programs, Table 2.x "missing").
-EPW_FIELDS: tuple[tuple[str, object], ...] = (
+EPW_FIELDS: tuple[tuple[str, float | None], ...] = (
     ("year", None),
     ("month", None),
     ("day", None),
@@ -109,6 +110,13 @@ class EpwLocation:
     altitude_m: float  # [m]
 
     def line(self) -> str:
+        """Return the LOCATION line (without its newline).
+
+        Raises
+        ------
+        ValueError
+            If a field holds a comma or a newline.
+        """
         parts = [
             "LOCATION",
             self.city,
@@ -142,12 +150,35 @@ LOS_ANGELES = EpwLocation(
 
 
 # ---------------------------------------------------------------------------- reading
-def _fixed_tz(hours: float):
+def _fixed_tz(hours: float) -> datetime.tzinfo | None:
     return pd.Timestamp(0, tz="UTC").tz_convert(int(round(hours * 3600))).tzinfo
 
 
-def read_epw_file(path: str, key: str, coerce_year: int | None = None):
-    """pvlib's frame and metadata of an EPW file, with errors that name file and key."""
+def read_epw_file(
+    path: str, key: str, coerce_year: int | None = None
+) -> tuple[pd.DataFrame, EpwLocation]:
+    """Read an EPW file with pvlib, with errors that name the file and the key.
+
+    Parameters
+    ----------
+    path
+        The EPW file.
+    key
+        The scenario key that names the file (for messages).
+    coerce_year
+        Give every record this year (pvlib's ``coerce_year``), e.g. for a typical year.
+
+    Returns
+    -------
+    tuple
+        pvlib's frame of hourly records (index: the start of each hour, in the file's
+        standard time) and the file's LOCATION.
+
+    Raises
+    ------
+    DataError
+        If the file is missing, not text, or not a well-formed EPW file.
+    """
     from pvlib.iotools import read_epw
 
     def fail(msg: str) -> DataError:
@@ -232,7 +263,9 @@ def _cumulative_linear(t: np.ndarray, v: np.ndarray, at: np.ndarray) -> np.ndarr
     return cum[i] + (at - t[i]) * (v[i] + f_at) / 2.0
 
 
-def _cumulative_hold(t_start: np.ndarray, v: np.ndarray, width: float, at: np.ndarray):
+def _cumulative_hold(
+    t_start: np.ndarray, v: np.ndarray, width: float, at: np.ndarray
+) -> np.ndarray:
     """∫ from t_start[0] to ``at`` of v_i held over [t_start_i, t_start_i + width)."""
     knots = np.concatenate([t_start, [t_start[-1] + width]])
     cum = np.concatenate([[0.0], np.cumsum(v * width)])
@@ -246,10 +279,32 @@ def read_epw_steps(
     key: str = "weather.epw",
     coerce_year: int | None = None,
 ) -> tuple[pd.DataFrame, EpwLocation]:
-    """An EPW file's weather as step means on the steps that start at ``index``.
+    """Read an EPW file's weather as means over the steps that start at ``index``.
 
-    Returns columns outdoor_temp_c [°C], solar_w_m2 (GHI), dni_w_m2, dhi_w_m2 [W/m2]
-    and wind_speed_m_s [m/s], one row per step, and the file's LOCATION.
+    Parameters
+    ----------
+    path
+        The EPW file.
+    index
+        The steps' start times (time-zone aware).
+    step
+        The step τ.
+    key
+        The scenario key that names the file (for messages).
+    coerce_year
+        Give every record this year before matching the steps (pvlib's
+        ``coerce_year``, e.g. for a typical year).
+
+    Returns
+    -------
+    tuple
+        A frame with columns outdoor_temp_c [°C], solar_w_m2 (GHI), dni_w_m2, dhi_w_m2
+        [W/m²] and wind_speed_m_s [m/s], one row per step, and the file's LOCATION.
+
+    Raises
+    ------
+    DataError
+        If the file is malformed or does not cover the steps.
     """
 
     def fail(msg: str) -> DataError:
@@ -327,10 +382,10 @@ def read_epw_steps(
 
 
 # ---------------------------------------------------------------------------- writing
-def _fmt(value: object) -> str:
+def _fmt(value: str | float) -> str:
     if isinstance(value, str):
         return value
-    v = float(value)  # type: ignore[arg-type]
+    v = float(value)
     if v == int(v) and abs(v) < 1e12:
         return str(int(v))
     return f"{v:.4f}".rstrip("0").rstrip(".")
@@ -344,11 +399,33 @@ def write_epw(
 ) -> Path:
     """Write an hourly EPW file with all 35 fields.
 
-    data: index = start of each hour, time-zone aware (it is converted to the file's
-    standard time, ``location.tz_hours``), consecutive hours; columns named as pvlib's
-    read_epw names them (temp_air, ghi, dni, dhi, wind_speed, …). Fields not given are
-    written as the EPW's missing-value codes. The file's hour field is the hour's start
-    + 1 (EPW hour h covers (h − 1):00 … h:00), so pvlib reads ``data``'s index back.
+    Fields not given are written as the EPW's missing-value codes. The file's hour field
+    is the hour's start + 1 (EPW hour h covers (h − 1):00 … h:00), so pvlib reads
+    ``data``'s index back.
+
+    Parameters
+    ----------
+    path
+        The file to write; its folder is created.
+    data
+        Index: the start of each hour, time-zone aware (it is converted to the file's
+        standard time, ``location.tz_hours``), consecutive hours; columns named as
+        pvlib's read_epw names them (temp_air [°C], ghi, dni, dhi [W/m²], wind_speed
+        [m/s], …).
+    location
+        The LOCATION line.
+    comments
+        The two COMMENTS lines.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    ValueError
+        If the index is naive, empty or not consecutive hours, or names an unknown field.
     """
     idx = pd.DatetimeIndex(data.index)
     if idx.tz is None:
@@ -381,9 +458,9 @@ def write_epw(
     rows = []
     for i, ts in enumerate(idx):
         fields: list[str] = []
-        for name, missing in EPW_FIELDS:
+        for name, _ in EPW_FIELDS:
             if name == "year":
-                value: object = ts.year
+                value: str | float = ts.year
             elif name == "month":
                 value = ts.month
             elif name == "day":
@@ -395,9 +472,9 @@ def write_epw(
             elif name == "data_source_unct":
                 value = data[name].iloc[i] if name in data else DATA_SOURCE_FLAGS
             else:
-                value = data[name].iloc[i] if name in data else missing
+                value = data[name].iloc[i] if name in data else MISSING[name]
                 if not isinstance(value, str) and not math.isfinite(float(value)):
-                    value = missing
+                    value = MISSING[name]
             fields.append(_fmt(value))
         rows.append(",".join(fields))
     path = Path(path)
@@ -412,7 +489,7 @@ def paper_summer_records(
     location: EpwLocation = LOS_ANGELES,
     timezone: str = "America/Los_Angeles",
 ) -> pd.DataFrame:
-    """Hourly EPW records (pvlib's layout) of the built-in ``paper-summer-day`` profile.
+    """Make hourly EPW records (pvlib's layout) of the built-in ``paper-summer-day`` profile.
 
     The profile is a function of the wall-clock hour in ``timezone`` (the scenario's
     zone); the records are in the file's standard time. Each hour's GHI is the mean of
@@ -423,6 +500,22 @@ def paper_summer_records(
     simple: relative humidity 50 %, pressure of the standard atmosphere at the site's
     altitude, wind 2 m/s from the west, clear sky; horizontal infrared by Walton's sky
     emissivity; illuminances are written as missing.
+
+    Parameters
+    ----------
+    start_date
+        The first day (YYYY-MM-DD), in the file's standard time.
+    days
+        The number of days.
+    location
+        The site (latitude, longitude, altitude, standard time of the file).
+    timezone
+        The zone whose wall-clock hour the profile is a function of.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per hour, index the start of the hour in the file's standard time.
     """
     import pvlib
 
@@ -495,7 +588,20 @@ def paper_summer_epw(
     location: EpwLocation = LOS_ANGELES,
     timezone: str = "America/Los_Angeles",
 ) -> Path:
-    """Write :func:`paper_summer_records` as an EPW file."""
+    """Write :func:`paper_summer_records` as an EPW file.
+
+    Parameters
+    ----------
+    path
+        The file to write.
+    start_date, days, location, timezone
+        As for :func:`paper_summer_records`.
+
+    Returns
+    -------
+    Path
+        ``path``.
+    """
     records = paper_summer_records(start_date, days, location, timezone)
     return write_epw(
         path,
@@ -511,6 +617,7 @@ def paper_summer_epw(
 
 
 def main(argv: list[str] | None = None) -> None:
+    """Write the paper-summer-day weather as an EPW file: ``python -m hvacsim.io.epw PATH``."""
     parser = argparse.ArgumentParser(
         description="Write the built-in paper-summer-day weather as an EPW file."
     )

@@ -12,6 +12,7 @@ import json
 import math
 import os
 import tempfile
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -19,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import OutputExistsError
-from hvacsim.mpc.problem import Plan, StepData
+from hvacsim.system import Plan, StepData
 
 TRACE = "trace.csv"
 PLAN = "plan.csv"
@@ -36,6 +37,23 @@ def prepare_out_dir(path: Path, force: bool) -> Path:
 
     With ``force`` only hvacsim's own output files are removed; anything else a user
     put in the folder is left alone.
+
+    Parameters
+    ----------
+    path
+        The run folder.
+    force
+        Remove a previous run's files instead of refusing.
+
+    Returns
+    -------
+    Path
+        ``path``, which now exists.
+
+    Raises
+    ------
+    OutputExistsError
+        If ``path`` holds a run and ``force`` is not set, or is not a folder.
     """
     path = Path(path)
     existing = [f for f in OUTPUT_FILES if (path / f).exists()]
@@ -46,11 +64,29 @@ def prepare_out_dir(path: Path, force: bool) -> Path:
 
 
 def claim_out_dir(
-    path: Path, existing: list, force: bool, holds: str, show: int | None = None
+    path: Path, existing: Sequence[str | Path], force: bool, holds: str, show: int | None = None
 ) -> None:
-    """Create the folder ``path`` for new outputs. ``existing``: hvacsim's own outputs
-    already there (``holds`` says what they make up, e.g. "a run"); without ``force``
-    they are refused, naming them (the first ``show`` of them, if given)."""
+    """Create the folder ``path`` for new outputs, unless it holds outputs to keep.
+
+    Parameters
+    ----------
+    path
+        The folder.
+    existing
+        hvacsim's own outputs already there; the caller removes them once claimed.
+    force
+        Accept ``existing`` instead of refusing.
+    holds
+        What ``existing`` makes up, for the message (e.g. "a run").
+    show
+        Name only the first ``show`` of ``existing`` in the message; None names all.
+
+    Raises
+    ------
+    OutputExistsError
+        If ``existing`` is not empty and ``force`` is not set, or ``path`` is not a
+        folder.
+    """
     if existing and not force:
         names = [str(f) for f in (existing if show is None else existing[:show])]
         more = " …" if show is not None and len(existing) > show else ""
@@ -74,14 +110,18 @@ def write_checkpoint(out: Path, arrays: dict[str, np.ndarray]) -> None:
     out
         The run folder; the checkpoint is ``out / CHECKPOINT``.
     arrays
-        The loop's state, by name (:meth:`ClosedLoop.checkpoint`).
+        The loop's state, by name (:meth:`hvacsim.simulate.ClosedLoop.checkpoint`).
     """
     buf = io.BytesIO()
-    np.savez(buf, **arrays)
+    # mypy matches an unpacked dict against every keyword of np.savez, allow_pickle: bool
+    # too; the keys here are array names. (Passing allow_pickle= to fill it would need
+    # numpy >= 2.1: numpy 1.26 saves it as one more array.)
+    np.savez(buf, **arrays)  # type: ignore[arg-type]
     write_atomic(Path(out) / CHECKPOINT, buf.getvalue(), fsync=False)
 
 
 def remove_checkpoint(out: Path) -> None:
+    """Delete the checkpoint of the run in ``out``, if there is one."""
     (Path(out) / CHECKPOINT).unlink(missing_ok=True)
 
 
@@ -99,9 +139,27 @@ def check_resumable(out: Path) -> None:
 
 
 def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
-    """Check that ``out`` holds an interrupted run; load its checkpoint and cut the
-    trace back to the rows of complete steps (a partial last line, or a row written
-    after the last checkpoint, is dropped: that step runs again)."""
+    """Load the checkpoint of an interrupted run and cut its trace back to match.
+
+    The trace keeps the rows of the steps that the checkpoint holds: a partial last
+    line, or a row written after the last checkpoint, is dropped (that step runs again).
+
+    Parameters
+    ----------
+    out
+        The run folder.
+
+    Returns
+    -------
+    tuple
+        The checkpoint's arrays by name, and the number of complete steps.
+
+    Raises
+    ------
+    OutputExistsError
+        If ``out`` holds no interrupted run, or its trace has fewer rows than the
+        checkpoint has steps.
+    """
     out = Path(out)
     check_resumable(out)
     with np.load(out / CHECKPOINT) as z:
@@ -153,7 +211,20 @@ def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> 
 
 
 def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
-    """The columns of trace.csv, in order."""
+    """Return the columns of trace.csv, in order.
+
+    Parameters
+    ----------
+    node_names
+        The building's thermal nodes (``temp_<node>_c``).
+    zone_names
+        Its zones (``flow_<zone>_kg_s``, ``comfort_violation_<zone>_k``).
+
+    Returns
+    -------
+    list of str
+        The column names.
+    """
     return [
         "time",
         "step",
@@ -203,9 +274,16 @@ def _fmt(v: Any) -> Any:
 
 
 class TraceWriter:
-    """Streams trace.csv one row per step, flushed so an interrupted run keeps its rows.
+    """Stream trace.csv one row per step, flushed so that an interrupted run keeps its rows.
 
-    append: continue an existing file (a resumed run) instead of starting one.
+    Parameters
+    ----------
+    path
+        The file to write.
+    columns
+        Its columns (:func:`trace_columns`); the header is written unless ``append``.
+    append
+        Continue an existing file (a resumed run) instead of starting one.
     """
 
     def __init__(self, path: Path, columns: list[str], append: bool = False) -> None:
@@ -217,18 +295,23 @@ class TraceWriter:
         self._fh.flush()
 
     def append(self, row: dict[str, Any]) -> None:
-        """Write one row and hand it to the operating system (flush, no fsync: see
-        :func:`write_checkpoint`)."""
+        """Write one row and hand it to the operating system.
+
+        Flushed, not forced to disk (no fsync), as :func:`write_checkpoint`.
+        """
         self._csv.writerow({k: _fmt(row[k]) for k in self.columns})
         self._fh.flush()
 
     def close(self) -> None:
+        """Close the file."""
         self._fh.close()
 
     def __enter__(self) -> TraceWriter:
+        """Return the writer itself."""
         return self
 
     def __exit__(self, *exc: object) -> None:
+        """Close the file."""
         self.close()
 
 
@@ -240,12 +323,30 @@ def plan_frame(
     zone_names: list[str],
     dt_h: float,
 ) -> pd.DataFrame:
-    """The first solve's open-loop plan as a table: rows for steps 0…W.
+    """Tabulate the first solve's open-loop plan (plan.csv): rows for steps 0…W.
 
     Row j holds the predicted states at step j and the planned controls and powers
     of step j (empty in the last row, which only closes the window's states).
     ``comfort_violation_<zone>_k`` is the plan's slack; ``temp_min_c``/``temp_max_c``
     the band applied to that row's predicted temperature.
+
+    Parameters
+    ----------
+    plan
+        The solution of the first solve.
+    data
+        The data of that solve (forecasts, prices, comfort bands), window of W steps.
+    index
+        The steps' start times, at least W + 1 of them.
+    node_names, zone_names
+        The building's thermal nodes and zones, in the model's order.
+    dt_h
+        The step [h].
+
+    Returns
+    -------
+    pandas.DataFrame
+        W + 1 rows, columns named as in trace.csv.
     """
     W = data.horizon_steps
     nan_w = np.full(1, np.nan)
@@ -298,7 +399,7 @@ def _clean(o: Any) -> Any:
 
 
 def read_trace(path: Path) -> pd.DataFrame:
-    """trace.csv as a DataFrame with a time-zone-aware ``time`` column."""
+    """Read trace.csv into a DataFrame with a time-zone-aware (UTC) ``time`` column."""
     df = pd.read_csv(path)
     df["time"] = pd.to_datetime(df["time"], format="ISO8601", utc=True)
     return df

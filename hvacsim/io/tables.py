@@ -73,7 +73,7 @@ and dicts as compact JSON."""
 
 
 def cell_text(value: Any, style: CellStyle = CSV_STYLE) -> str:
-    """The text of one table cell.
+    """Return the text of one table cell.
 
     Parameters
     ----------

@@ -26,9 +26,30 @@ def read_csv_series(
 ) -> pd.DataFrame:
     """Read ``columns`` of a CSV file onto the step start times ``index``.
 
-    path: the file; columns: required columns; index: step start times (time-zone
-    aware); step: τ; key: the scenario key that names the file (for messages).
-    Returns one row per step of ``index``.
+    Parameters
+    ----------
+    path
+        The CSV file.
+    columns
+        The required columns, named as in trace.csv (units in the names).
+    index
+        The steps' start times (time-zone aware).
+    step
+        The step τ.
+    key
+        The scenario key that names the file (for messages).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per step of ``index``: temperatures at the step's start, the other
+        columns averaged over the step.
+
+    Raises
+    ------
+    DataError
+        If the file breaks one of the rules of the module docstring or does not cover
+        the steps.
     """
 
     def fail(msg: str) -> DataError:
@@ -97,9 +118,9 @@ def read_csv_series(
         if col in INTERPOLATED:
             out[col] = np.interp(grid.asi8, t.asi8, series.to_numpy(float))
         else:
-            pos = np.searchsorted(t.asi8, grid.asi8)
-            if not np.array_equal(t.asi8[pos], grid.asi8):
+            first = np.searchsorted(t.asi8, grid.asi8)  # each step's first sample
+            if not np.array_equal(t.asi8[first], grid.asi8):
                 raise fail("samples are not aligned with the steps' start times")
             arr = series.to_numpy(float)
-            out[col] = np.array([arr[p : p + per_step].mean() for p in pos])
+            out[col] = np.array([arr[p : p + per_step].mean() for p in first])
     return out

@@ -2,15 +2,27 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 
 SUBSAMPLES = 8
 
 
 def paper_summer_day(hour_of_day: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Outdoor temperature [°C] and irradiance [W/m²] of the paper's summer day.
+    """Return the outdoor temperature [°C] and irradiance [W/m²] of the paper's summer day.
 
     T_out = 27 + 7 cos(2π (h − 15)/24);  I = max(0, 900 sin(π (h − 6)/12)).
+
+    Parameters
+    ----------
+    hour_of_day
+        Hours of day [h], any shape.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        T_out [°C] and I [W/m²], of the shape of ``hour_of_day``.
     """
     h = np.asarray(hour_of_day, dtype=float)
     t_out = 27.0 + 7.0 * np.cos(2.0 * np.pi * (h - 15.0) / 24.0)
@@ -18,11 +30,27 @@ def paper_summer_day(hour_of_day: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return t_out, solar
 
 
-def step_means(profile, start_hour: np.ndarray, step_h: float) -> tuple[np.ndarray, ...]:
-    """Mean of a daily profile over each step [start, start + step), midpoint rule.
+def step_means(
+    profile: Callable[[np.ndarray], tuple[np.ndarray, ...]],
+    start_hour: np.ndarray,
+    step_h: float,
+) -> tuple[np.ndarray, ...]:
+    """Average a daily profile over each step [start, start + step) by the midpoint rule.
 
-    profile: function of the hour of day returning a tuple of arrays; start_hour: the
-    steps' start hours of day [h]; step_h: step [h].
+    Parameters
+    ----------
+    profile
+        A function of the hour of day [h] (an array) returning a tuple of arrays of
+        its shape, e.g. :func:`paper_summer_day`.
+    start_hour
+        The steps' start hours of day [h].
+    step_h
+        The step [h].
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        One array per output of ``profile``: its mean over each step, in its unit.
     """
     offsets = (np.arange(SUBSAMPLES) + 0.5) / SUBSAMPLES * step_h
     hours = (np.asarray(start_hour)[:, None] + offsets[None, :]) % 24.0

@@ -36,11 +36,12 @@ _SAFE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
 
 
 def case_dir(out: Path, case_id: str) -> Path:
+    """Return the folder of case ``case_id`` in the sweep folder ``out``."""
     return out / CASES / case_id
 
 
 def read_done(folder: Path) -> dict[str, Any] | None:
-    """The done marker of a case folder, or None if missing or unreadable."""
+    """Read the done marker of a case folder; None if it is missing or unreadable."""
     try:
         done = json.loads((folder / DONE).read_text(encoding="utf-8"))
     except (OSError, ValueError):
@@ -49,7 +50,21 @@ def read_done(folder: Path) -> dict[str, Any] | None:
 
 
 def complete(folder: Path, scenario_hash: str) -> dict[str, Any] | None:
-    """The done marker if the case folder is complete for ``scenario_hash``, else None."""
+    """Return the done marker if the case folder is complete for ``scenario_hash``.
+
+    Parameters
+    ----------
+    folder
+        The case folder.
+    scenario_hash
+        The hash of the case's scenario as the sweep has it now.
+
+    Returns
+    -------
+    dict or None
+        The marker, or None if it is missing, of another scenario, of a failed case, or
+        lists a file that is missing or not of the recorded size.
+    """
     done = read_done(folder)
     if done is None or done.get("scenario_hash") != scenario_hash or done.get("status") != "ok":
         return None
@@ -72,8 +87,10 @@ def _clear(folder: Path) -> None:
 
 
 def _safe(files: dict[str, bytes]) -> dict[str, bytes]:
-    """The files whose names are plain file names (a worker's answer is not trusted to
-    name paths outside the case folder)."""
+    """Keep the files whose names are plain file names, logging the others.
+
+    A worker's answer is not trusted to name paths outside the case folder.
+    """
     out = {}
     for name, content in files.items():
         if _SAFE_NAME.match(name):
@@ -88,8 +105,20 @@ def write_case(
 ) -> None:
     """Replace a case folder's outputs by ``files`` and mark it complete.
 
-    scenario.resolved.yaml is the owner's text of the scenario (the worker's can name
-    its own temporary copies of the data files)."""
+    Parameters
+    ----------
+    folder
+        The case folder; created if missing.
+    files
+        The run's output files by name, as the worker sent them; names that are not
+        plain file names are left out.
+    done
+        The marker's content (scenario hash, status, …); the files and their sizes
+        [bytes] are added.
+    resolved_yaml
+        The owner's text of the scenario, written as scenario.resolved.yaml (the
+        worker's can name its own temporary copies of the data files).
+    """
     folder.mkdir(parents=True, exist_ok=True)
     _clear(folder)
     files = {**_safe(files), results.RESOLVED: resolved_yaml.encode("utf-8")}
@@ -100,7 +129,19 @@ def write_case(
 
 
 def write_failed_case(folder: Path, files: dict[str, bytes], error: str, tb: str) -> None:
-    """Keep what a failed case wrote (run.log, a partial trace) and its error; no marker."""
+    """Keep what a failed case wrote (run.log, a partial trace) and its error; no marker.
+
+    Parameters
+    ----------
+    folder
+        The case folder; created if missing.
+    files
+        What the run wrote, by name.
+    error
+        The error message.
+    tb
+        The traceback, written after the message in error.txt.
+    """
     folder.mkdir(parents=True, exist_ok=True)
     _clear(folder)
     for name, content in _safe(files).items():
@@ -109,6 +150,7 @@ def write_failed_case(folder: Path, files: dict[str, bytes], error: str, tb: str
 
 
 def read_kpis(folder: Path) -> dict[str, Any]:
+    """Read the kpis.json of a case folder."""
     return json.loads((folder / results.KPIS).read_text(encoding="utf-8"))
 
 
@@ -119,9 +161,26 @@ def summary_rows(
     tag_names: Sequence[str],
     param_keys: Sequence[str],
 ) -> tuple[list[str], list[dict[str, Any]]]:
-    """Columns and rows of summary.csv, one row per case in sweep order.
+    """Build the columns and rows of summary.csv, one row per case in sweep order.
 
-    ``states[case_id]`` holds status, error, kpis, wall_time_s, scenario_hash."""
+    Parameters
+    ----------
+    cases
+        The sweep's cases.
+    states
+        By case id: status, error, kpis, wall_time_s [s], scenario_hash; a case without
+        an entry is pending.
+    tag_names
+        The tags that get a column each.
+    param_keys
+        The swept parameters (dotted scenario keys) that get a column each.
+
+    Returns
+    -------
+    tuple
+        The column names (case_id, label, tags, parameters, status, error, the flattened
+        KPIs, wall_time_s, scenario_hash) and the rows, as dicts by column.
+    """
     kpi_cols: list[str] = []
     rows = []
     for c in cases:
@@ -154,7 +213,17 @@ def summary_rows(
 
 
 def write_summary(path: Path, columns: Sequence[str], rows: Sequence[dict[str, Any]]) -> None:
-    """summary.csv, rewritten atomically; floats in full precision (repr)."""
+    """Write summary.csv atomically, floats in full precision (``repr``).
+
+    Parameters
+    ----------
+    path
+        The file.
+    columns
+        The columns, in order.
+    rows
+        The rows, as dicts by column; a missing column is an empty cell.
+    """
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(columns)
@@ -170,9 +239,25 @@ def pivot_markdown(
     *,
     sweep_name: str,
 ) -> str:
-    """table.md: ``pivot.metric`` by ``pivot.rows`` × ``pivot.columns``, with the
-    reference numbers (if any) in a row below each of ours. A failed case reads
-    'failed', a combination that no case has '–'."""
+    """Render table.md: ``pivot.metric`` by ``pivot.rows`` × ``pivot.columns``.
+
+    The reference numbers (if any) are in a row below each of ours. A failed case reads
+    'failed', a combination that no case has '–'.
+
+    Parameters
+    ----------
+    pivot
+        The sweep file's ``pivot`` section.
+    rows
+        The rows of summary.csv (:func:`summary_rows`).
+    sweep_name
+        The sweep's name, for the default title.
+
+    Returns
+    -------
+    str
+        The Markdown text.
+    """
 
     def key(v: Any) -> str:
         return "" if v is None else display(v)
