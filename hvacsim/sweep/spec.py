@@ -36,9 +36,12 @@ from hvacsim.scenario import (
     Scenario,
     _line_index,
     assign,
+    data_file_keys,
     parse_duration,
     read_yaml,
+    resolve_data_paths,
     validate_data,
+    value_at,
 )
 
 TOP_KEYS = (
@@ -61,10 +64,11 @@ PIVOT_KEYS = ("rows", "columns", "metric", "format", "title", "reference")
 PLOT_KEYS = ("x", "lines", "metric")
 # columns of summary.csv that tags may not shadow
 FIXED_COLUMNS = ("case_id", "label", "status", "error", "wall_time_s", "scenario_hash")
-DATA_SECTIONS = ("weather", "loads", "pv")  # the sections whose `csv` names a data file
 ID_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+=-]*$")
 MAX_ID_LENGTH = 120
-HASH_FORMAT = 1  # bump when the hashed content changes meaning
+# bump when the hashed content changes meaning. 2: every data file (DataFile) is hashed
+# by its contents, not only weather/loads/pv csv
+HASH_FORMAT = 2
 
 
 class SweepError(ScenarioError):
@@ -146,7 +150,7 @@ class SweepSpec:
     text: str
     name: str
     description: str
-    base: dict[str, Any]  # raw scenario data, `set:` not yet applied, csv paths absolute
+    base: dict[str, Any]  # raw scenario data, `set:` not yet applied, data paths absolute
     base_file: Path | None  # None: inline base
     base_text: str | None
     common: tuple[Param, ...]  # `set:`
@@ -596,13 +600,6 @@ def _parse_plot(spec_path: Path, lines: dict, raw: Any) -> PlotSpec:
     return PlotSpec(raw["x"], raw.get("metric") or "total_cost", raw.get("lines"))
 
 
-def _resolve_csv(data: dict, folder: Path) -> None:
-    for section in DATA_SECTIONS:
-        sec = data.get(section)
-        if isinstance(sec, dict) and isinstance(sec.get("csv"), str):
-            sec["csv"] = str((folder / sec["csv"]).resolve())
-
-
 def load_sweep(path: str | Path) -> SweepSpec:
     """Read and structurally validate a sweep file (cases are checked by
     :func:`expand_cases`)."""
@@ -649,12 +646,12 @@ def load_sweep(path: str | Path) -> SweepSpec:
             )
         base = copy.deepcopy(base)
         base.setdefault("name", base_file.stem)
-        _resolve_csv(base, base_file.parent)
+        resolve_data_paths(base, base_file.parent)
     elif isinstance(b, dict):
         base_file, base_text = None, None
         base = copy.deepcopy(b)
         base.setdefault("name", name)
-        _resolve_csv(base, folder)
+        resolve_data_paths(base, folder)
     else:
         raise _err(
             path,
@@ -840,14 +837,9 @@ def build_data(spec: SweepSpec, overrides: Sequence[Param], *, case_id: str) -> 
                 f"case {case_id!r}: {exc.message}", file=str(spec.path), key=p.key, line=p.line
             ) from None
     data["name"] = case_id if "name" not in {p.key for p in applied} else data["name"]
-    # csv paths given by an override are relative to the sweep file
-    for p in applied:
-        if p.key.split(".")[0] in DATA_SECTIONS:
-            sec = data.get(p.key.split(".")[0])
-            if isinstance(sec, dict) and isinstance(sec.get("csv"), str):
-                csv = Path(sec["csv"])
-                if not csv.is_absolute():
-                    sec["csv"] = str((spec.folder / csv).resolve())
+    # the base's data paths are absolute already: a relative one comes from an override,
+    # and is relative to the sweep file
+    resolve_data_paths(data, spec.folder, relative_only=True)
     return data
 
 
@@ -957,29 +949,30 @@ def expand_cases(spec: SweepSpec, *, check_data: bool = True, max_errors: int = 
 
 # ------------------------------------------------------------------------ hashing
 def scenario_hash(scenario: Scenario) -> str:
-    """SHA-256 of what a case simulates: the resolved scenario without its name and
-    description, with each data file named by the SHA-256 of its contents (so moving a
-    checkout does not change it, editing a CSV file does)."""
+    """Return the SHA-256 of what a case simulates.
+
+    That is the resolved scenario without its name and description, with each data file
+    (every key of :func:`~hvacsim.scenario.data_file_keys`) named by the SHA-256 of its
+    contents: moving a checkout does not change it, editing a data file does.
+    """
     data = scenario.to_dict()
     data.pop("name", None)
     data.pop("description", None)
-    for section in DATA_SECTIONS:
-        sec = data.get(section)
-        if isinstance(sec, dict) and isinstance(sec.get("csv"), str):
-            try:
-                digest = hashlib.sha256(Path(sec["csv"]).read_bytes()).hexdigest()
-            except OSError:
-                digest = "unreadable:" + sec["csv"]
-            sec["csv"] = "sha256:" + digest
+    for key, path in data_files(scenario).items():
+        try:
+            digest = "sha256:" + hashlib.sha256(Path(path).read_bytes()).hexdigest()
+        except OSError:
+            digest = "unreadable:" + path
+        assign(data, key, digest)
     blob = json.dumps({"hash_format": HASH_FORMAT, "scenario": data}, sort_keys=True, default=str)
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
 def data_files(scenario: Scenario) -> dict[str, str]:
-    """The data files a scenario reads: section -> absolute path."""
+    """Return the data files a scenario reads: dotted key (``weather.epw``) -> path."""
     out = {}
-    for section in DATA_SECTIONS:
-        sec = getattr(scenario, section)
-        if sec is not None and getattr(sec, "csv", None):
-            out[section] = sec.csv
+    for key in data_file_keys():
+        path = value_at(scenario, key)
+        if isinstance(path, str):
+            out[key] = path
     return out

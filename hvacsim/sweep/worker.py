@@ -34,12 +34,31 @@ def make_task(
     plots: bool,
     data_files: dict[str, str] | None = None,
 ) -> dict[str, Any]:
-    """The payload of one case: its raw scenario data (plain YAML data, validated on the
-    owner and again on the worker). ``data_files`` (section -> path) are read here and
-    sent along, for workers that do not see the owner's disk."""
+    """Build the payload of one case.
+
+    Parameters
+    ----------
+    case_id:
+        The case's id.
+    scenario_data:
+        Its raw scenario data (plain YAML data, validated on the owner and again on the
+        worker).
+    plots:
+        Whether the worker draws the case's figures.
+    data_files:
+        Dotted key (``weather.epw``, :func:`hvacsim.sweep.spec.data_files`) -> path of
+        each data file the case reads. Their contents are read here and sent along, for
+        workers that do not see the owner's disk.
+
+    Returns
+    -------
+    dict
+        ``{case_id, scenario_data, plots, data_files}``, ``data_files`` mapping each key
+        to ``{name, content}``.
+    """
     files = {}
-    for section, path in (data_files or {}).items():
-        files[section] = {"name": Path(path).name, "content": Path(path).read_bytes()}
+    for key, path in (data_files or {}).items():
+        files[key] = {"name": Path(path).name, "content": Path(path).read_bytes()}
     return {
         "case_id": case_id,
         "scenario_data": scenario_data,
@@ -68,7 +87,7 @@ def execute_case(task: dict[str, Any]) -> dict[str, Any]:
     (for a failed case, whatever had been written, e.g. run.log). A failure of the case
     itself is returned, not raised."""
     from hvacsim.runner import run_scenario
-    from hvacsim.scenario import validate_data
+    from hvacsim.scenario import assign, validate_data
 
     with _LOCK, tempfile.TemporaryDirectory(prefix="hvacsim-case-") as tmp:
         t0 = time.perf_counter()
@@ -79,10 +98,10 @@ def execute_case(task: dict[str, Any]) -> dict[str, Any]:
             if task.get("data_files"):
                 inputs = Path(tmp) / "inputs"
                 inputs.mkdir()
-                for section, f in task["data_files"].items():
-                    p = inputs / f"{section}-{f['name']}"
+                for key, f in task["data_files"].items():
+                    p = inputs / f"{key}-{Path(f['name']).name}"
                     p.write_bytes(f["content"])
-                    data[section]["csv"] = str(p)
+                    assign(data, key, str(p))
             scenario = validate_data(data, file=f"case {task['case_id']}")
             run_scenario(scenario, run_dir, force=True, plots=task["plots"])
         except Exception as exc:  # the case failed; the worker goes on

@@ -86,6 +86,18 @@ def test_missing_sweep_file_and_base(tmp_path):
     assert r.exit_code == 2 and "missing.yaml" in r.output and "key 'base'" in r.output
 
 
+def test_a_sweep_of_the_epw_scenario_from_the_repository_root(tmp_path, monkeypatch):
+    spec = tmp_path / "s.yaml"
+    spec.write_text(
+        f"base: {ROOT / 'scenarios' / 'epw-pvwatts-demand.yaml'}\ngrid: {{pv.rated_kw: [2.0]}}\n",
+        encoding="utf-8",
+    )
+    monkeypatch.chdir(ROOT)
+    r = invoke("sweep", spec, "--out", tmp_path / "out", "--dry-run")
+    assert r.exit_code == 0, r.output
+    assert "1 cases, 1 to run" in r.output
+
+
 def test_dry_run_lists_cases_and_runs_nothing(tmp_path):
     out = tmp_path / "out"
     r = invoke("sweep", sweep_file(tmp_path, TWO), "--out", out, "--dry-run")

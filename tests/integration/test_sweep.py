@@ -18,16 +18,19 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from hvacsim.io import results
 from hvacsim.runner import run_scenario
-from hvacsim.scenario import load_scenario
-from hvacsim.sweep import load_sweep, run_sweep, scenario_hash
-from hvacsim.sweep.executors import LocalExecutor
+from hvacsim.scenario import load_scenario, yaml_load
+from hvacsim.sweep import engine, load_sweep, run_sweep, scenario_hash
+from hvacsim.sweep.executors import DaskExecutor, LocalExecutor
 from hvacsim.sweep.store import DONE, ERROR, flatten
 
 ROOT = Path(__file__).resolve().parents[1].parent
 SMOKE = ROOT / "scenarios" / "smoke.yaml"
+EPW_SCENARIO = ROOT / "scenarios" / "epw-pvwatts-demand.yaml"
+EPW = ROOT / "scenarios" / "data" / "paper-summer.epw"
 SHORT = "set: {time.duration: 30min, controller.horizon: 1h}\n"
 GRID = SHORT + "grid:\n  battery.capacity_kwh: [3.0, 6.0]\n  pv.rated_kw: [0.0, 4.0]\n"
 TIMING = ("solve_time_s", "ipopt_time_s", "wall_time_s")  # columns that differ run to run
@@ -325,6 +328,110 @@ def test_dask_ships_data_files_to_the_workers(dask_cluster, tmp_path):
     # the folder's scenario names the owner's file, not the worker's temporary copy
     resolved = load_scenario(tmp_path / "out" / "cases" / case.case.id / "scenario.resolved.yaml")
     assert resolved.loads.csv == str((data / "load.csv").resolve())
+
+
+def warmer_epw(path: Path, delta_c: float) -> None:
+    """Add ``delta_c`` to the dry-bulb temperature (field 7) of every data row."""
+    lines = path.read_text().splitlines()
+    for i, line in enumerate(lines):
+        fields = line.split(",")
+        if fields[0].isdigit():  # a data row starts with its year
+            fields[6] = f"{float(fields[6]) + delta_c:.2f}"
+            lines[i] = ",".join(fields)
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_editing_the_epw_file_of_a_sweep_runs_its_case_again(tmp_path):
+    (tmp_path / "data").mkdir()
+    epw = tmp_path / "data" / "w.epw"
+    shutil.copy(EPW, epw)
+    base = yaml_load(EPW_SCENARIO.read_text())
+    base["weather"]["epw"] = str(epw)
+    (tmp_path / "base.yaml").write_text(yaml.safe_dump(base), encoding="utf-8")
+    spec = write_sweep(
+        tmp_path, SHORT + "grid: {pv.rated_kw: [4.0]}\n", base=tmp_path / "base.yaml"
+    )
+    out = tmp_path / "out"
+    first = run_sweep(spec, out, workers=0, plots=False)
+    assert first.ok and first.executed == 1
+    assert run_sweep(spec, out, workers=0, plots=False).executed == 0
+    warmer_epw(epw, 1.0)
+    again = run_sweep(spec, out, workers=0, plots=False)
+    assert again.ok and again.executed == 1 and again.skipped == 0
+    assert again.cases[0].scenario_hash != first.cases[0].scenario_hash
+    # the run saw the warmer weather: the room, unconditioned at night, ends warmer
+    t0 = first.cases[0].kpis["final_state"]["temp_room_c"]
+    t1 = again.cases[0].kpis["final_state"]["temp_room_c"]
+    assert t1 > t0
+
+
+class NoSharedDisk:
+    """A Dask executor whose workers cannot read the owner's data folder: it is moved
+    away once the tasks are made, until their results are in."""
+
+    def __init__(self, scheduler: str, data: Path) -> None:
+        self.dask = DaskExecutor(scheduler)
+        self.data = data
+
+    def run(self, tasks):
+        hidden = self.data.with_name(self.data.name + "-hidden")
+        self.data.rename(hidden)
+        try:
+            yield from self.dask.run(tasks)
+        finally:
+            hidden.rename(self.data)
+
+    def close(self, wait: bool = True) -> None:
+        self.dask.close(wait)
+
+
+def test_dask_workers_get_every_data_file_of_a_case(dask_cluster, tmp_path, monkeypatch):
+    import pandas as pd
+
+    data = tmp_path / "data"
+    data.mkdir()
+    shutil.copy(EPW, data / "w.epw")
+    idx = pd.date_range("2026-07-15 12:00", periods=40, freq="15min", tz="America/Los_Angeles")
+    times = [t.isoformat() for t in idx]
+    columns = {
+        "occupied.csv": {"occupied": 1.0},
+        "gains.csv": {"internal_gain_w": 400.0},
+        "prices.csv": {"price_per_kwh": 0.2},
+        "load.csv": {"load_kw": 0.7},
+        "pv.csv": {"pv_kw": 0.5},
+    }
+    for name, cols in columns.items():
+        pd.DataFrame({"time": times, **cols}).to_csv(data / name, index=False)
+    body = (  # absolute paths: this is about the transfer, not about resolving them
+        "set:\n"
+        "  time.duration: 30min\n"
+        "  controller.horizon: 1h\n"
+        f"  weather: {{epw: {data / 'w.epw'}}}\n"
+        "  occupancy.occupied: null\n"
+        f"  occupancy.csv: {data / 'occupied.csv'}\n"
+        "  occupancy.internal_gain_w: null\n"
+        f"  occupancy.internal_gain_csv: {data / 'gains.csv'}\n"
+        f"  tariff: {{csv: {data / 'prices.csv'}}}\n"
+        f"  loads: {{csv: {data / 'load.csv'}}}\n"
+        f"  pv.csv: {data / 'pv.csv'}\n"
+        "grid: {battery.capacity_kwh: [3.0, 6.0]}\n"
+    )
+    spec = write_sweep(tmp_path, body)
+    local = run_sweep(spec, tmp_path / "local", workers=0, plots=False)
+    assert local.ok, local.cases[0].error
+    assert local.cases[0].kpis["load_energy_kwh"] == pytest.approx(0.7 * 0.5, rel=1e-12)
+    scheduler = dask_cluster.scheduler_address
+    monkeypatch.setattr(engine, "make_executor", lambda *_: NoSharedDisk(scheduler, data))
+    remote = run_sweep(spec, tmp_path / "remote", scheduler=scheduler, plots=False)
+    assert remote.ok, [r.error for r in remote.cases]
+    assert remote.executed == 2 and data.is_dir()
+    ours, theirs = read_summary(remote.out_dir), read_summary(local.out_dir)
+    assert [deterministic(r) for r in ours] == [deterministic(r) for r in theirs]
+    # the folder's scenario names the owner's files, not the worker's copies
+    case = remote.out_dir / "cases" / remote.cases[0].case.id
+    resolved = load_scenario(case / "scenario.resolved.yaml")
+    assert resolved.weather.epw == str((data / "w.epw").resolve())
+    assert resolved.occupancy.internal_gain_csv == str((data / "gains.csv").resolve())
 
 
 # ------------------------------------------------------------------------- chain

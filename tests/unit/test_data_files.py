@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+import yaml
 
 from hvacsim.scenario import (
     DataFile,
@@ -12,8 +13,11 @@ from hvacsim.scenario import (
     data_file_keys,
     load_scenario,
     resolve_data_paths,
+    set_override,
     value_at,
+    yaml_load,
 )
+from hvacsim.sweep import expand_cases, load_sweep, scenario_hash
 
 ROOT = Path(__file__).resolve().parents[2]
 SMOKE = ROOT / "scenarios" / "smoke.yaml"
@@ -112,3 +116,55 @@ def test_resolve_data_paths_leaves_absolute_paths_and_non_text_alone(tmp_path):
     resolve_data_paths(data, Path("/elsewhere"))
     assert data["loads"]["csv"] == str((tmp_path / "l.csv").resolve())
     assert data["weather"]["csv"] == str((tmp_path / "w.csv").resolve())
+
+
+def smoke_using(key: str, path: str) -> dict:
+    """The smoke scenario's data with ``key`` pointing at ``path``."""
+    data = yaml_load(SMOKE.read_text())
+    for o in uses(key, path):
+        set_override(data, o)
+    return data
+
+
+@pytest.mark.parametrize("key", sorted(DATA_FILE_KEYS))
+def test_a_sweep_reads_every_data_file_relative_to_the_file_that_names_it(
+    tmp_path, monkeypatch, key
+):
+    """Base file: relative to the base; an override or an inline base: to the sweep."""
+    (tmp_path / "base").mkdir()
+    (tmp_path / "sweep").mkdir()
+    (tmp_path / "base" / "b.yaml").write_text(
+        yaml.safe_dump(smoke_using(key, "data/in-base.csv")), encoding="utf-8"
+    )
+    spec = tmp_path / "sweep" / "s.yaml"
+    spec.write_text(
+        "base: ../base/b.yaml\n"
+        f"cases:\n  - {{id: base}}\n  - {{id: over, set: {{{key}: data/in-sweep.csv}}}}\n",
+        encoding="utf-8",
+    )
+    inline = tmp_path / "sweep" / "inline.yaml"
+    inline.write_text(
+        yaml.safe_dump({"base": smoke_using(key, "data/inline.csv")}), encoding="utf-8"
+    )
+    monkeypatch.chdir(tmp_path)  # neither folder
+    base, over = expand_cases(load_sweep(spec), check_data=False)
+    (only,) = expand_cases(load_sweep(inline), check_data=False)
+    here = tmp_path.resolve()
+    assert value_at(base.scenario, key) == str(here / "base" / "data" / "in-base.csv")
+    assert value_at(over.scenario, key) == str(here / "sweep" / "data" / "in-sweep.csv")
+    assert value_at(only.scenario, key) == str(here / "sweep" / "data" / "inline.csv")
+    # what a worker is sent is the same data
+    assert value_at(over.data(), key) == value_at(over.scenario, key)
+
+
+@pytest.mark.parametrize("key", sorted(DATA_FILE_KEYS))
+def test_the_scenario_hash_follows_every_data_files_contents_not_its_path(tmp_path, key):
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "f.dat").write_text("time,x\n2026-07-15T00:00:00-07:00,1\n")
+    a = load_scenario(SMOKE, uses(key, tmp_path / "a" / "f.dat"))
+    b = load_scenario(SMOKE, uses(key, tmp_path / "b" / "f.dat"))
+    assert value_at(a, key) != value_at(b, key)
+    assert scenario_hash(a) == scenario_hash(b)
+    (tmp_path / "b" / "f.dat").write_text("time,x\n2026-07-15T00:00:00-07:00,2\n")
+    assert scenario_hash(a) != scenario_hash(b)

@@ -298,6 +298,20 @@ def test_missing_base_and_unreadable_base(tmp_path):
     assert info.value.key == "base" and info.value.line == 1
 
 
+def test_a_sweep_of_the_epw_scenario_started_from_the_repository_root(tmp_path, monkeypatch):
+    """weather.epw of a base file is relative to the base, not to the working folder."""
+    p = tmp_path / "s.yaml"
+    p.write_text(
+        f"base: {SCENARIOS / 'epw-pvwatts-demand.yaml'}\ngrid: {{pv.rated_kw: [2.0, 4.0]}}\n",
+        encoding="utf-8",
+    )
+    monkeypatch.chdir(ROOT)
+    cases = expand_cases(load_sweep(p))  # reads the EPW file of every case
+    assert [c.scenario.weather.epw for c in cases] == [
+        str(SCENARIOS / "data" / "paper-summer.epw")
+    ] * 2
+
+
 # ------------------------------------------------------------------------ hashing
 def test_scenario_hash_ignores_the_name_and_follows_every_value(tmp_path):
     a = load_scenario(SMOKE)
