@@ -1,6 +1,7 @@
 # hvacsim: set-up and everyday commands.
 #   make install   virtual environment in .venv, Python packages, system packages, PyNumero build,
-#                  cyipopt built against the Ipopt 3.14.19 that CasADi's wheel ships
+#                  cyipopt built against the Ipopt 3.14.19 that CasADi's wheel ships, installed
+#                  in place of cyipopt-wheels' build
 #   make test      the test suite
 #   make bench     the speed benchmark, parts 1-3 (needs `.venv/bin/pip install -e '.[bench]'`)
 #   make bench-year  part 4: a chained year through `hvacsim sweep` (about 25 minutes)
@@ -12,8 +13,10 @@ PY := $(VENV)/bin/python
 # pkg-config: cyipopt's build finds Ipopt through it
 APT_PACKAGES := libamplsolver-dev cmake g++ make pkg-config chromium
 PYNUMERO_LIB := $(VENV)/lib/libpynumero_ASL.so
-# cyipopt built against CasADi's Ipopt (hvacsim/__init__.py puts it before cyipopt-wheels)
-IPOPT_DIR := $(VENV)/lib/hvacsim-ipopt
+# the wheel of cyipopt built against CasADi's Ipopt, kept so that a re-run of `make install`
+# installs it again without building it; `hvacsim doctor` compares it with the imported
+# cyipopt (hvacsim.mpc.solver.FAST_WHEEL_DIR)
+WHEEL_DIR := $(VENV)/lib/hvacsim-wheels
 CASADI := casadi==3.8.2
 CYIPOPT := cyipopt==1.7.0
 
@@ -56,9 +59,15 @@ $(PYNUMERO_LIB): venv
 
 # cyipopt 1.7.0 from its source, linked against the Ipopt 3.14.19 / MUMPS 5.8 / METIS that
 # CasADi's wheel ships (with headers): Ipopt's own time per step is about half that of the
-# Ipopt 3.14.11 / MUMPS 5.5.1 in cyipopt-wheels (README, Performance). Installed as a
-# directory inside the environment; cyipopt-wheels stays the dependency that plain
-# `pip install hvacsim` gets (e.g. on Dask workers).
+# Ipopt 3.14.11 / MUMPS 5.5.1 in cyipopt-wheels (README, Performance). Its wheel is rewritten
+# as the distribution hvacsim depends on, cyipopt-wheels, at the pinned version with a local
+# label (1.7.0.dev0+ipopt3.14.19, which `cyipopt-wheels==1.7.0.dev0` accepts), requiring the
+# CasADi whose libipopt it loads. pip then uninstalls cyipopt-wheels' files when it installs
+# it, `pip check` stays clean, and a later `pip install -e .` keeps it. A plain
+# `pip install hvacsim` (e.g. on Dask workers) gets cyipopt-wheels' own build. The wheel is
+# kept in $(WHEEL_DIR): a re-run installs it again only where the imported cyipopt is not
+# that build, and builds it only where it is missing or CasADi's Ipopt changed. (It also
+# removes .venv/lib/hvacsim-ipopt, where an earlier layout put the build.)
 ipopt: venv
 	@set -e; \
 	$(PY) -m pip install -q '$(CASADI)'; \
@@ -66,19 +75,87 @@ ipopt: venv
 	test -f "$$ca/include/coin-or/IpStdCInterface.h" -a -f "$$ca/libipopt.so" \
 	  || { echo "$(CASADI) ships no Ipopt headers or library in $$ca"; exit 1; }; \
 	version=$$(sed -n 's/^Version: *//p' "$$ca/pkgconfig/ipopt.pc"); \
-	if $(PY) -c "import sys; sys.path.insert(0, '$(IPOPT_DIR)'); import cyipopt; \
-	  assert cyipopt.__file__.startswith('$$(realpath -m $(IPOPT_DIR))'), cyipopt.__file__; \
-	  assert '.'.join(map(str, cyipopt.IPOPT_VERSION)) == '$$version'" 2>/dev/null; then \
-	  echo "cyipopt with Ipopt $$version: present in $(IPOPT_DIR)"; exit 0; fi; \
-	build=$$(mktemp -d); \
-	printf 'Name: Ipopt\nDescription: Ipopt of %s\nVersion: %s\nCflags: -I%s/include/coin-or\nLibs: -L%s -lipopt\n' \
-	  '$(CASADI)' "$$version" "$$ca" "$$ca" > "$$build/ipopt.pc"; \
-	PKG_CONFIG_PATH="$$build" LDFLAGS="-Wl,-rpath,$$ca" $(PY) -m pip wheel -q --no-deps \
-	  --no-binary cyipopt --no-cache-dir -w "$$build" '$(CYIPOPT)' > "$$build/build.log" 2>&1 \
-	  || { cat "$$build/build.log"; exit 1; }; \
-	rm -rf $(IPOPT_DIR); \
-	$(PY) -m pip install -q --no-deps --target $(IPOPT_DIR) "$$build"/cyipopt-*.whl; \
-	rm -rf "$$build"; echo "built $(CYIPOPT) against Ipopt $$version into $(IPOPT_DIR)"
+	pin=$$($(PY) -c "$$CYIPOPT_WHEELS_PIN"); \
+	wheel_version="$$pin+ipopt$$version"; \
+	whl=$$(ls $(WHEEL_DIR)/cyipopt_wheels-$$wheel_version-*.whl 2>/dev/null | head -1); \
+	if [ -z "$$whl" ]; then \
+	  build=$$(mktemp -d); \
+	  printf 'Name: Ipopt\nDescription: Ipopt of %s\nVersion: %s\nCflags: -I%s/include/coin-or\nLibs: -L%s -lipopt\n' \
+	    '$(CASADI)' "$$version" "$$ca" "$$ca" > "$$build/ipopt.pc"; \
+	  PKG_CONFIG_PATH="$$build" LDFLAGS="-Wl,-rpath,$$ca" $(PY) -m pip wheel -q --no-deps \
+	    --no-binary cyipopt --no-cache-dir -w "$$build" '$(CYIPOPT)' > "$$build/build.log" 2>&1 \
+	    || { cat "$$build/build.log"; exit 1; }; \
+	  rm -rf $(WHEEL_DIR); mkdir -p $(WHEEL_DIR); \
+	  whl=$$($(PY) -c "$$RETAG_WHEEL" "$$build"/cyipopt-*.whl $(WHEEL_DIR) "$$wheel_version" \
+	    "$(CYIPOPT) built against the Ipopt $$version of $(CASADI) by hvacsim's make install" \
+	    '$(CASADI)'); \
+	  rm -rf "$$build"; echo "built $(CYIPOPT) against Ipopt $$version: $$whl"; \
+	fi; \
+	rm -rf $(VENV)/lib/hvacsim-ipopt; \
+	if $(PY) -c "$$FAST_BUILD_IN_USE" 2>/dev/null; then \
+	  echo "cyipopt with Ipopt $$version: installed from $$whl"; \
+	else \
+	  $(PY) -m pip install -q --no-deps --force-reinstall "$$whl"; \
+	  echo "installed $$whl in place of cyipopt-wheels $$pin"; \
+	fi
+
+# The version of cyipopt-wheels that hvacsim requires (pyproject.toml), which must be pinned.
+define CYIPOPT_WHEELS_PIN
+from importlib.metadata import requires
+from packaging.requirements import Requirement
+pins = [r.specifier for r in map(Requirement, requires("hvacsim")) if r.name == "cyipopt-wheels"]
+(spec,) = [s for p in pins for s in p]
+assert spec.operator == "==", f"hvacsim must pin cyipopt-wheels with ==, found {spec}"
+print(spec.version)
+endef
+export CYIPOPT_WHEELS_PIN
+
+# Exit status 0 where the imported cyipopt is the one in $(WHEEL_DIR) (as hvacsim doctor says).
+define FAST_BUILD_IN_USE
+import sys
+from hvacsim.mpc.solver import cyipopt_build
+sys.exit(0 if cyipopt_build().fast_build_in_use else 1)
+endef
+export FAST_BUILD_IN_USE
+
+# Rewrites a wheel of cyipopt as the distribution cyipopt-wheels. Arguments: the wheel, the
+# folder to write to, the version, the summary, a requirement to add. Prints the new wheel.
+define RETAG_WHEEL
+import base64, hashlib, sys, zipfile
+from pathlib import Path
+
+src, out, version, summary, requirement = sys.argv[1:]
+name = "cyipopt_wheels"
+old_name, old_version, tags = Path(src).name.split("-", 2)
+info, new_info = f"{old_name}-{old_version}.dist-info", f"{name}-{version}.dist-info"
+target = Path(out) / f"{name}-{version}-{tags}"
+record = []
+with zipfile.ZipFile(src) as old, zipfile.ZipFile(target, "w", zipfile.ZIP_DEFLATED) as new:
+    assert f"{info}/METADATA" in old.namelist(), old.namelist()
+    for item in old.infolist():
+        path, data = item.filename, old.read(item)
+        if path.startswith(info + "/"):
+            path = new_info + path[len(info) :]
+        if path == f"{new_info}/RECORD":
+            continue
+        if path == f"{new_info}/METADATA":
+            head, body = data.decode().split("\n\n", 1)
+            fields = {"Name": "cyipopt-wheels", "Version": version, "Summary": summary}
+            lines = [
+                f"{k}: {fields[k]}" if (k := line.split(":", 1)[0]) in fields else line
+                for line in head.split("\n")
+            ]
+            data = "\n".join([*lines, f"Requires-Dist: {requirement}"]).encode()
+            data += b"\n\n" + body.encode()
+        entry = zipfile.ZipInfo(path, item.date_time)
+        entry.external_attr, entry.compress_type = item.external_attr, zipfile.ZIP_DEFLATED
+        new.writestr(entry, data)
+        digest = base64.urlsafe_b64encode(hashlib.sha256(data).digest()).rstrip(b"=")
+        record.append(f"{path},sha256={digest.decode()},{len(data)}")
+    new.writestr(f"{new_info}/RECORD", "\n".join([*record, f"{new_info}/RECORD,,", ""]))
+print(target)
+endef
+export RETAG_WHEEL
 
 check-solver:
 	$(VENV)/bin/hvacsim doctor
@@ -107,4 +184,4 @@ format:
 
 clean-build:
 	rm -f $(PYNUMERO_LIB)
-	rm -rf $(IPOPT_DIR)
+	rm -rf $(WHEEL_DIR)

@@ -581,10 +581,12 @@ def report(run_dir: Annotated[Path, typer.Argument(help="a run's output folder")
 
 @app.command()
 def doctor() -> None:
-    """Check that Ipopt and PyNumero work: solve a two-variable problem."""
+    """Check that Ipopt and PyNumero work: solve a two-variable problem. Say which cyipopt
+    is imported; exit status 1 also where `make install` built cyipopt against CasADi's
+    Ipopt but another cyipopt is imported."""
     import pyomo.environ as pyo
 
-    from hvacsim.mpc.solver import IpoptSolver, pynumero_library
+    from hvacsim.mpc.solver import IpoptSolver, cyipopt_build, pynumero_library
 
     try:
         solver = IpoptSolver("cyipopt", {"tol": 1e-10})
@@ -596,28 +598,29 @@ def doctor() -> None:
     m.c = pyo.Constraint(expr=m.x + m.y == 1)
     m.o = pyo.Objective(expr=(m.x - 2) ** 2 + m.y**2)
     res = solver.solve(m)
-    import cyipopt
-
-    import hvacsim
-
-    build = hvacsim.IPOPT_BUILD_DIR
-    location = Path(cyipopt.__file__).resolve()
+    build = cyipopt_build()
     # make install's build, where it exists, must be the one imported
-    from_build = build.is_dir() and location.is_relative_to(build.resolve())
-    ok = (
-        res.status == "optimal"
-        and abs(pyo.value(m.x) - 1.5) < 1e-6
-        and (from_build or not build.is_dir())
-    )
+    wrong_build = build.fast_wheel is not None and not build.fast_build_in_use
+    ok = res.status == "optimal" and abs(pyo.value(m.x) - 1.5) < 1e-6 and not wrong_build
     info = {
         "pynumero_library": str(pynumero_library()),
-        "ipopt_version": ".".join(map(str, cyipopt.IPOPT_VERSION)),
-        "cyipopt": str(location.parent),
+        "ipopt_version": build.ipopt_version,
+        "cyipopt": str(build.location),
+        "cyipopt_distributions": list(build.distributions),
+        "fast_build": None if build.fast_wheel is None else str(build.fast_wheel),
+        "fast_build_in_use": build.fast_build_in_use,
         "status": res.status,
         "x": pyo.value(m.x),
         "expected_x": 1.5,
     }
     typer.echo(json.dumps(info))
+    if wrong_build:
+        typer.echo(
+            f"error: the cyipopt imported ({build.location}, "
+            f"{', '.join(build.distributions) or 'no distribution'}) is not the build in "
+            f"{build.fast_wheel}; run `make install` to install it",
+            err=True,
+        )
     if not ok:
         raise typer.Exit(1)
 

@@ -109,6 +109,71 @@ def ensure_pynumero() -> None:
         )
 
 
+# Where `make install` keeps the wheel of cyipopt that it built against CasADi's Ipopt and
+# installed in place of cyipopt-wheels' build (Makefile, target ipopt).
+FAST_WHEEL_DIR = Path(sys.prefix) / "lib" / "hvacsim-wheels"
+
+
+@dataclass(frozen=True)
+class CyipoptBuild:
+    """The cyipopt that this environment imports.
+
+    location: the imported package's folder; ipopt_version: the Ipopt it was built
+    against; distributions: the installed distributions that provide the package, as
+    'name version'; fast_wheel: the wheel that `make install` built against CasADi's
+    Ipopt (None where it has not run); fast_build_in_use: the compiled Ipopt interface
+    that is imported is, byte for byte, the one in that wheel.
+    """
+
+    location: Path
+    ipopt_version: str
+    distributions: tuple[str, ...]
+    fast_wheel: Path | None
+    fast_build_in_use: bool
+
+
+def cyipopt_build() -> CyipoptBuild:
+    """Say which cyipopt is imported and whether it is the build of ``make install``.
+
+    Returns
+    -------
+    CyipoptBuild
+        Its folder, Ipopt version and distributions, and the comparison with the wheel
+        in :data:`FAST_WHEEL_DIR`.
+
+    Raises
+    ------
+    SolverUnavailableError
+        cyipopt cannot be imported.
+    """
+    import zipfile
+    from importlib import metadata
+
+    if cyipopt is None:
+        raise SolverUnavailableError("cyipopt could not be imported; run `make install`")
+    location = Path(cyipopt.__file__).resolve().parent
+    names = metadata.packages_distributions().get("cyipopt", [])
+    distributions = tuple(f"{name} {metadata.version(name)}" for name in dict.fromkeys(names))
+    wheels = sorted(FAST_WHEEL_DIR.glob("*.whl"))
+    fast_wheel = wheels[-1] if wheels else None
+    # the extension module that defines Problem: cyipopt/ipopt_wrapper*.so in a build from
+    # cyipopt's source, a top-level ipopt_wrapper*.so in cyipopt-wheels' build
+    module_file = sys.modules[cyipopt.Problem.__module__].__file__
+    binary = None if module_file is None else Path(module_file).resolve()
+    in_use = False
+    if fast_wheel is not None and binary is not None and binary.is_relative_to(location.parent):
+        member = binary.relative_to(location.parent).as_posix()
+        with zipfile.ZipFile(fast_wheel) as whl:
+            in_use = member in whl.namelist() and whl.read(member) == binary.read_bytes()
+    return CyipoptBuild(
+        location=location,
+        ipopt_version=".".join(map(str, cyipopt.IPOPT_VERSION)),
+        distributions=distributions,
+        fast_wheel=fast_wheel,
+        fast_build_in_use=in_use,
+    )
+
+
 @dataclass(frozen=True)
 class SolveResult:
     """The outcome of one solve.

@@ -139,13 +139,42 @@ def test_export_later_step(scenarios_dir, smoke_run, tmp_path):
 
 
 def test_doctor():
-    import hvacsim
+    import sys
+    from importlib import metadata
+    from pathlib import Path
 
     r = invoke("doctor")
     assert r.exit_code == 0, r.output
     info = json.loads(r.output)
     assert info["status"] == "optimal"
     # where `make install` built cyipopt against CasADi's Ipopt, that build is in use
-    if hvacsim.IPOPT_BUILD_DIR.is_dir():
-        assert info["cyipopt"].startswith(str(hvacsim.IPOPT_BUILD_DIR.resolve()))
+    if list((Path(sys.prefix) / "lib" / "hvacsim-wheels").glob("*.whl")):
+        assert info["fast_build_in_use"] is True
         assert info["ipopt_version"] == "3.14.19"
+        assert metadata.version("cyipopt-wheels") == "1.7.0.dev0+ipopt3.14.19"
+
+
+@pytest.mark.parametrize("extra", [b"", b"\0"])
+def test_doctor_compares_the_imported_ipopt_interface_with_the_kept_wheel(
+    extra, tmp_path, monkeypatch
+):
+    import sys
+    import zipfile
+    from pathlib import Path
+
+    import cyipopt
+
+    from hvacsim.mpc import solver
+
+    binary = Path(sys.modules[cyipopt.Problem.__module__].__file__)
+    member = binary.relative_to(Path(cyipopt.__file__).parents[1]).as_posix()
+    with zipfile.ZipFile(tmp_path / "cyipopt_wheels-0-py3-none-any.whl", "w") as whl:
+        whl.writestr(member, binary.read_bytes() + extra)
+    monkeypatch.setattr(solver, "FAST_WHEEL_DIR", tmp_path)
+    r = invoke("doctor")
+    if extra:  # another binary than the imported one: exit 1, saying so
+        assert r.exit_code == 1, r.output
+        assert "is not the build in" in r.output
+    else:
+        assert r.exit_code == 0, r.output
+        assert json.loads(r.output)["fast_build_in_use"] is True
