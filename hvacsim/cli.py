@@ -28,6 +28,9 @@ SetOpt = Annotated[
     list[str] | None,
     typer.Option("--set", help="Override a key by its dotted path, value as YAML: KEY=VALUE"),
 ]
+QuietOpt = Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")]
+VerboseOpt = Annotated[bool, typer.Option("--verbose", "-v", help="debug output")]
+RunDirArg = Annotated[Path, typer.Argument(help="a run's output folder")]
 
 
 def _fail(exc: Exception, code: int = 2) -> typer.Exit:
@@ -36,13 +39,86 @@ def _fail(exc: Exception, code: int = 2) -> typer.Exit:
 
 
 def _with_file(exc: ScenarioError, path: Path) -> ScenarioError:
+    """Return the error, naming ``path`` as its file unless it names one already."""
+    if exc.file:
+        return exc
     return ScenarioError(exc.message, file=str(path), key=exc.key, line=exc.line)
+
+
+def _require_in_run(run_dir: Path, name: str, what: str) -> None:
+    """Fail with exit status 2 unless the folder ``run_dir`` holds the file ``name``.
+
+    Parameters
+    ----------
+    run_dir
+        the folder given on the command line
+    name
+        the file that the command reads from it
+    what
+        what a folder with that file is, for the message: "not a <what>"
+    """
+    if not (run_dir / name).exists():
+        raise _fail(ScenarioError(f"no {name}: not a {what}", file=str(run_dir)))
 
 
 def _load(path: Path, overrides: list[str] | None):
     from hvacsim.scenario import load_scenario
 
     return load_scenario(path, overrides or [])
+
+
+def _log_through_rich(console, verbose: bool):
+    """Send hvacsim's log records to a rich handler on ``console``.
+
+    It replaces the stream handlers (file handlers stay), so that the records do not
+    tear a progress bar.
+
+    Returns
+    -------
+    tuple
+        The rich handler and the stream handlers it replaced.
+    """
+    from rich.logging import RichHandler
+
+    root = logging.getLogger("hvacsim")
+    replaced = [
+        h
+        for h in root.handlers
+        if isinstance(h, logging.StreamHandler) and not isinstance(h, logging.FileHandler)
+    ]
+    for h in replaced:
+        root.removeHandler(h)
+    rich_handler = RichHandler(console=console, show_path=False, show_time=False)
+    rich_handler.setLevel(logging.DEBUG if verbose else logging.INFO)
+    root.addHandler(rich_handler)
+    return rich_handler, replaced
+
+
+def _progress_bar(console, *fields: str):
+    """Make a rich progress bar on ``console``.
+
+    Its columns: the task's name, the bar, done/total, a text column for each of
+    ``fields`` (templates such as ``"{task.fields[cost]}"``), the elapsed time and the ETA.
+    """
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeElapsedColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        *(TextColumn(f) for f in fields),
+        TimeElapsedColumn(),
+        TextColumn("ETA"),
+        TimeRemainingColumn(),
+        console=console,
+    )
 
 
 def _setup_logging(verbose: bool, quiet: bool) -> None:
@@ -70,8 +146,8 @@ def run(
     ] = None,
     set_: SetOpt = None,
     no_plots: Annotated[bool, typer.Option("--no-plots", help="skip the figures")] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
-    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
+    quiet: QuietOpt = False,
+    verbose: VerboseOpt = False,
 ) -> None:
     """Simulate a scenario in closed loop and write trace, plan, KPIs and figures."""
     from hvacsim.runner import default_out_dir, resume_run, run_scenario
@@ -109,7 +185,7 @@ def run(
             try:
                 result = run_scenario(sc, out_dir, force=force, plots=not no_plots, on_step=on_step)
             except ScenarioError as exc:  # raised by the controller's own settings
-                raise exc if exc.file else _with_file(exc, scenario) from None
+                raise _with_file(exc, scenario) from None
             finally:
                 if bar is not None:
                     bar.stop()
@@ -133,29 +209,14 @@ class _RunProgress:
 
     def __init__(self, verbose: bool) -> None:
         from rich.console import Console
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
 
         self.verbose = verbose
         self.console = Console(stderr=True)
-        self.progress = Progress(
-            TextColumn("[bold]{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("steps  {task.fields[sim_time]}"),
-            TextColumn("solve {task.fields[solve]}"),
-            TextColumn("cost {task.fields[cost]}"),
-            TimeElapsedColumn(),
-            TextColumn("ETA"),
-            TimeRemainingColumn(),
-            console=self.console,
-            transient=False,
+        self.progress = _progress_bar(
+            self.console,
+            "steps  {task.fields[sim_time]}",
+            "solve {task.fields[solve]}",
+            "cost {task.fields[cost]}",
         )
         self.task = None
         self.cost = 0.0
@@ -164,19 +225,7 @@ class _RunProgress:
         self._handlers: list[logging.Handler] = []
 
     def start(self, scenario, resume_dir: Path | None) -> None:
-        from rich.logging import RichHandler
-
-        root = logging.getLogger("hvacsim")
-        self._handlers = [
-            h
-            for h in root.handlers
-            if isinstance(h, logging.StreamHandler) and not isinstance(h, logging.FileHandler)
-        ]
-        for h in self._handlers:
-            root.removeHandler(h)
-        self._rich = RichHandler(console=self.console, show_path=False, show_time=False)
-        self._rich.setLevel(logging.DEBUG if self.verbose else logging.INFO)
-        root.addHandler(self._rich)
+        self._rich, self._handlers = _log_through_rich(self.console, self.verbose)
         self.currency = scenario.tariff.currency
         self.resume_dir = resume_dir
         self.task = self.progress.add_task(
@@ -234,7 +283,7 @@ def validate(
         # the controller's own settings (set-point, operating point) and the solver
         make_controller(sc, structure_of(sc))
     except ScenarioError as exc:
-        raise _fail(exc if exc.file else _with_file(exc, scenario)) from None
+        raise _fail(_with_file(exc, scenario)) from None
     except HvacsimError as exc:
         raise _fail(exc) from None
     for warning in scenario_warnings(sc):
@@ -247,12 +296,11 @@ def validate(
 
 
 @app.command()
-def plot(run_dir: Annotated[Path, typer.Argument(help="a run's output folder")]) -> None:
+def plot(run_dir: RunDirArg) -> None:
     """Redraw a run's figures from its CSV files."""
     from hvacsim import plotting
 
-    if not (run_dir / "trace.csv").exists():
-        raise _fail(ScenarioError("no trace.csv: not a run folder", file=str(run_dir)))
+    _require_in_run(run_dir, "trace.csv", "run folder")
     for p in plotting.save_run_figures(run_dir):
         typer.echo(str(p))
 
@@ -306,8 +354,8 @@ def compare(
     no_plots: Annotated[
         bool, typer.Option("--no-plots", help="skip each run's figures (not the comparison's)")
     ] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
-    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
+    quiet: QuietOpt = False,
+    verbose: VerboseOpt = False,
 ) -> None:
     """Run several controllers on the same scenario and true disturbances; write
     DIR/<controller>/ runs, DIR/comparison.csv and DIR/fig_comparison.png."""
@@ -393,8 +441,8 @@ def sweep(
     dry_run: Annotated[
         bool, typer.Option("--dry-run", help="validate and list the cases; run nothing")
     ] = False,
-    quiet: Annotated[bool, typer.Option("--quiet", "-q", help="warnings only")] = False,
-    verbose: Annotated[bool, typer.Option("--verbose", "-v", help="debug output")] = False,
+    quiet: QuietOpt = False,
+    verbose: VerboseOpt = False,
 ) -> None:
     """Run every case of a sweep file: DIR/cases/<id>/ (as `hvacsim run`), DIR/summary.csv,
     and table.md / sweep.png where they apply. Complete cases are not run again. Exit
@@ -418,34 +466,10 @@ def sweep(
     bar = None
     if live:
         from rich.console import Console
-        from rich.logging import RichHandler
-        from rich.progress import (
-            BarColumn,
-            MofNCompleteColumn,
-            Progress,
-            TextColumn,
-            TimeElapsedColumn,
-            TimeRemainingColumn,
-        )
 
         console = Console(stderr=True)
-        root = logging.getLogger("hvacsim")
-        for h in [h for h in root.handlers if isinstance(h, logging.StreamHandler)]:
-            if not isinstance(h, logging.FileHandler):
-                root.removeHandler(h)
-        rich_handler = RichHandler(console=console, show_path=False, show_time=False)
-        rich_handler.setLevel(logging.DEBUG if verbose else logging.INFO)
-        root.addHandler(rich_handler)
-        bar = Progress(
-            TextColumn("[bold]{task.description}"),
-            BarColumn(),
-            MofNCompleteColumn(),
-            TextColumn("{task.fields[counts]}"),
-            TimeElapsedColumn(),
-            TextColumn("ETA"),
-            TimeRemainingColumn(),
-            console=console,
-        )
+        _log_through_rich(console, verbose)
+        bar = _progress_bar(console, "{task.fields[counts]}")
     task_id = None
 
     def progress(p, result) -> None:
@@ -570,12 +594,11 @@ def init(
 
 
 @app.command()
-def report(run_dir: Annotated[Path, typer.Argument(help="a run's output folder")]) -> None:
+def report(run_dir: RunDirArg) -> None:
     """Rewrite a run's report.html (scenario summary, KPIs and figures in one file)."""
     from hvacsim.report import write_report
 
-    if not (run_dir / "kpis.json").exists():
-        raise _fail(ScenarioError("no kpis.json: not a finished run folder", file=str(run_dir)))
+    _require_in_run(run_dir, "kpis.json", "finished run folder")
     typer.echo(str(write_report(run_dir)))
 
 
