@@ -203,9 +203,12 @@ def run(
 
 
 class _RunProgress:
-    """A rich progress bar on stderr for `hvacsim run`: step, simulated local time, the
-    last step's solve time and the energy cost so far. Log records go through rich
-    while it is shown, so that they do not tear the bar."""
+    """A rich progress bar on stderr for `hvacsim run`.
+
+    It shows the step, the simulated local time, the last step's solve time and the
+    energy cost so far. Log records go through rich while it is shown, so that they do
+    not tear the bar.
+    """
 
     def __init__(self, verbose: bool) -> None:
         from rich.console import Console
@@ -357,8 +360,10 @@ def compare(
     quiet: QuietOpt = False,
     verbose: VerboseOpt = False,
 ) -> None:
-    """Run several controllers on the same scenario and true disturbances; write
-    DIR/<controller>/ runs, DIR/comparison.csv and DIR/fig_comparison.png."""
+    """Run several controllers on the same scenario and true disturbances.
+
+    Writes DIR/<controller>/ runs, DIR/comparison.csv and DIR/fig_comparison.png.
+    """
     from hvacsim.compare import parse_controllers, run_comparison
 
     _setup_logging(verbose, quiet)
@@ -444,9 +449,11 @@ def sweep(
     quiet: QuietOpt = False,
     verbose: VerboseOpt = False,
 ) -> None:
-    """Run every case of a sweep file: DIR/cases/<id>/ (as `hvacsim run`), DIR/summary.csv,
-    and table.md / sweep.png where they apply. Complete cases are not run again. Exit
-    status 1 if a case failed."""
+    """Run every case of a sweep file.
+
+    Writes DIR/cases/<id>/ (as `hvacsim run`), DIR/summary.csv, and table.md / sweep.png
+    where they apply. Complete cases are not run again. Exit status 1 if a case failed.
+    """
     from hvacsim.sweep import run_sweep
     from hvacsim.sweep.engine import sweep_status
 
@@ -604,9 +611,11 @@ def report(run_dir: RunDirArg) -> None:
 
 @app.command()
 def doctor() -> None:
-    """Check that Ipopt and PyNumero work: solve a two-variable problem. Say which cyipopt
-    is imported; exit status 1 also where `make install` built cyipopt against CasADi's
-    Ipopt but another cyipopt is imported."""
+    """Check that Ipopt and PyNumero work: solve a two-variable problem.
+
+    Says which Ipopt and which cyipopt are imported; exit status 1 also where
+    `make install` built cyipopt against CasADi's Ipopt but another cyipopt is imported.
+    """
     import pyomo.environ as pyo
 
     from hvacsim.mpc.solver import IpoptSolver, cyipopt_build, pynumero_library
@@ -649,6 +658,7 @@ def doctor() -> None:
 
 
 def main() -> None:
+    """Run the command line (the ``hvacsim`` entry point)."""
     app()
 
 
