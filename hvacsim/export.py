@@ -30,10 +30,11 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
     while loop.k < step:
         loop.advance()
     data = loop.forecast()
-    decision = loop.controller.step(loop.state, data)
+    decision = loop.controller.step(data)
     st = prediction_structure(scenario, loop.structure)  # A, B, E as the MPC predicts
     th = st.thermal
     bat = st.battery
+    x0 = data.measurement.node_temps_c
     return {
         "scenario": scenario.name,
         "step": step,
@@ -47,8 +48,7 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         "B": th.b.tolist(),
         "C": th.c.tolist(),
         "E": th.e.tolist(),
-        "x0": data.x0.tolist(),
-        "supply_air_temp_c": st.supply_air_temp_c.tolist(),
+        "x0": None if x0 is None else x0.tolist(),
         "disturbance_names": list(DISTURBANCE_COLUMNS),
         "d_forecast": data.disturbances.tolist(),
         "price_per_kwh": data.price_per_kwh.tolist(),
@@ -56,29 +56,11 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         "pv_kw": data.pv_kw.tolist(),
         "temp_min_c": _rows(data.temp_min_c),
         "temp_max_c": _rows(data.temp_max_c),
-        "flow_min_kg_s": st.flow_min_kg_s.tolist(),
-        "flow_max_kg_s": st.flow_max_kg_s.tolist(),
-        "fan_rated_power_w": st.fan_rated_power_w.tolist(),
-        "fan_rated_flow_kg_s": st.fan_rated_flow_kg_s.tolist(),
-        "cp_air_j_per_kg_k": st.cp_air_j_per_kg_k,
-        "cop": st.cop,
-        "return_ratio": st.return_ratio,
-        "hvac_power_max_kw": st.hvac_power_max_kw,
+        **{k: v for k, v in st.air_handler.parameters().items() if k != "power_max_kw"},
+        "hvac_power_max_kw": st.air_handler.power_max_kw,
         "battery": None
         if bat is None
-        else {
-            "model": bat.model,
-            "capacity_kwh": bat.capacity_kwh,
-            "soc_min": bat.soc_min,
-            "soc_max": bat.soc_max,
-            "charge_max_kw": bat.charge_max_kw,
-            "discharge_max_kw": bat.discharge_max_kw,
-            "efficiency": bat.efficiency,
-            "charge_efficiency": bat.charge_efficiency,
-            "discharge_efficiency": bat.discharge_efficiency,
-            "decay_per_step": bat.decay_per_step,
-            "soc0": data.soc0,
-        },
+        else {**bat.model_dump(exclude={"soc_initial"}), "soc0": data.measurement.soc},
         "pv_curtailment_allowed": True,
         "comfort_penalty_per_kh": st.comfort_penalty_per_kh,
         "solver_status": decision.status,

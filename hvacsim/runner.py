@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from hvacsim.checks import scenario_warnings
@@ -15,14 +16,15 @@ from hvacsim.kpis import bill_kpis, compute_kpis
 from hvacsim.report import REPORT, write_report
 from hvacsim.scenario import Scenario, dump_scenario, parse_duration
 from hvacsim.simulate import ClosedLoop, StepRecord
+from hvacsim.system import Measurement
 
 log = logging.getLogger("hvacsim")
 
 
 def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
     """One trace.csv row: states at the start of the step, the step's held powers."""
-    st, p = loop.structure, loop.profiles
-    th = st.thermal
+    p = loop.profiles
+    zones = loop.structure.thermal.zone_names
     k = rec.step
     row: dict[str, Any] = {
         "time": p.index[k].isoformat(),
@@ -34,10 +36,10 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
     for c in ("outdoor_temp_c", "solar_w_m2", "internal_gain_w"):
         row[c] = getattr(rec.truth, c)
         row[f"{c}_forecast"] = getattr(rec.forecast, c)
-    for i, n in enumerate(th.node_names):
-        row[f"temp_{n}_c"] = float(rec.state.temps_c[i])
+    for n, t in zip(loop.plant.node_names, recorded_temps_c(rec.measurement), strict=True):
+        row[f"temp_{n}_c"] = float(t)
     u = rec.decision.control.flow_kg_s
-    for z, name in enumerate(th.zone_names):
+    for z, name in enumerate(zones):
         row[f"flow_{name}_kg_s"] = float(u[z])
         row[f"comfort_violation_{name}_k"] = float(rec.comfort_violation_k[z])
     m = rec.meter
@@ -50,7 +52,7 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
         pv_kw=m.pv_kw,
         pv_kw_forecast=rec.forecast.pv_kw,
         battery_power_kw=m.battery_power_kw,
-        soc=rec.state.soc if rec.state.soc is not None else float("nan"),
+        soc=rec.measurement.soc if rec.measurement.soc is not None else float("nan"),
         grid_power_kw=m.grid_power_kw,
         pv_curtailed_kw=m.pv_curtailed_kw,
         price_per_kwh=rec.price_per_kwh,
@@ -64,6 +66,12 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
         iterations=rec.decision.iterations,
     )
     return row
+
+
+def recorded_temps_c(m: Measurement) -> np.ndarray:
+    """The temperatures trace.csv records: every node where the plant reports them, the
+    rooms otherwise (the plant's ``node_names`` name them)."""
+    return m.node_temps_c if m.node_temps_c is not None else m.room_temps_c
 
 
 @dataclass
@@ -123,8 +131,7 @@ def run_scenario(
                 count,
                 len(loop.profiles.index),
             )
-        th = loop.structure.thermal
-        nodes, zones = list(th.node_names), list(th.zone_names)
+        nodes, zones = list(loop.plant.node_names), list(loop.structure.thermal.zone_names)
         if resume:
             loop.restore(saved)
             if loop.k != kept_rows:
@@ -144,7 +151,7 @@ def run_scenario(
                 row = trace_row(rec, loop)
                 tw.append(row)
                 if rec.step == 0:
-                    _write_plan(out, loop, nodes, zones)
+                    _write_plan(out, loop, list(loop.structure.thermal.node_names), zones)
                 results.write_checkpoint(out, loop.checkpoint())
                 if rec.decision.failed:
                     log.warning("step %d: %s", rec.step, rec.decision.status)
@@ -170,7 +177,7 @@ def run_scenario(
         kpis["first_solve_objective"] = None if pd.isna(first) else float(first)
         kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
         kpis["final_state"] = {
-            **{f"temp_{n}_c": float(final.temps_c[i]) for i, n in enumerate(nodes)},
+            **{f"temp_{n}_c": float(t) for n, t in zip(nodes, recorded_temps_c(final), strict=True)},
             "soc": final.soc,
         }
         results.write_json(out / results.KPIS, kpis)

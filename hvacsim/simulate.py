@@ -1,19 +1,23 @@
-"""The closed loop: u = controller.step(state, forecast); state = plant.step(u, truth)."""
+"""The closed loop: ``data = loop.forecast(); u = controller.step(data); y = plant.step(u, truth)``."""
 
 from __future__ import annotations
 
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from hvacsim.controllers import Decision, make_controller
-from hvacsim.mpc.problem import BatteryParams, Plan, StepData, Structure
+from hvacsim.components.air_handler import AirHandler
+from hvacsim.components.battery import BATTERY_MODELS, Battery
+from hvacsim.controllers import Controller, make_controller
 from hvacsim.physics import rc_network
-from hvacsim.plant import Disturbance, Meter, Plant, PlantState
+from hvacsim.plants import Plant, make_plant
 from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
 from hvacsim.scenario import Scenario
+from hvacsim.system import Decision, Disturbance, Measurement, Meter, Plan, StepData, Structure
+
+__all__ = ["ClosedLoop", "StepRecord", "billing_periods", "structure_of", "thermal_model"]
 
 log = logging.getLogger(__name__)
 
@@ -32,37 +36,29 @@ def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
     return rc_network.discretise(cont, scenario.time.dt_s)
 
 
-def structure_of(scenario: Scenario) -> Structure:
-    """The MPC's fixed structure for a scenario."""
-    b = scenario.building
-    zones = list(b.zones.values())
+def battery_of(scenario: Scenario) -> Battery | None:
+    """The scenario's battery component (None without one)."""
     bat = scenario.battery
+    if bat is None or isinstance(bat, Battery):
+        return bat
+    cls = BATTERY_MODELS[bat.model]
+    return cls(**{k: getattr(bat, k) for k in cls.model_fields})
+
+
+def structure_of(scenario: Scenario) -> Structure:
+    """The building, its equipment and the controller's window, from a scenario."""
+    b = scenario.building
     return Structure(
         thermal=thermal_model(scenario),
         horizon_steps=scenario.horizon_steps,
-        supply_air_temp_c=np.array([z.supply_air_temp_c for z in zones]),
-        flow_min_kg_s=np.array([z.flow_min_kg_s for z in zones]),
-        flow_max_kg_s=np.array([z.flow_max_kg_s for z in zones]),
-        fan_rated_power_w=np.array([z.fan_rated_power_w for z in zones]),
-        fan_rated_flow_kg_s=np.array([z.fan_rated_flow_kg_s for z in zones]),
-        cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
-        cop=b.cop,
-        return_ratio=b.return_ratio,
-        hvac_power_max_kw=b.hvac_power_max_kw,
-        battery=None
-        if bat is None
-        else BatteryParams(
-            model=bat.model,
-            capacity_kwh=bat.capacity_kwh,
-            soc_min=bat.soc_min,
-            soc_max=bat.soc_max,
-            charge_max_kw=bat.charge_max_kw,
-            discharge_max_kw=bat.discharge_max_kw,
-            efficiency=bat.efficiency,
-            charge_efficiency=bat.charge_efficiency,
-            discharge_efficiency=bat.discharge_efficiency,
-            decay_per_step=bat.decay_per_step,
+        air_handler=AirHandler.of_zones(
+            list(b.zones.values()),
+            cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
+            cop=b.cop,
+            return_ratio=b.return_ratio,
+            power_max_kw=b.hvac_power_max_kw,
         ),
+        battery=battery_of(scenario),
         comfort_penalty_per_kh=scenario.controller.comfort_penalty_per_kh,
         demand_charge_per_kw=scenario.tariff.demand_charge_per_kw,
     )
@@ -73,7 +69,7 @@ class StepRecord:
     """What one closed-loop step produced (a trace row, before formatting)."""
 
     step: int
-    state: PlantState
+    measurement: Measurement  # at the start of the step
     decision: Decision
     meter: Meter
     truth: Disturbance
@@ -84,22 +80,43 @@ class StepRecord:
 
 
 class ClosedLoop:
-    """A scenario's receding-horizon simulation, advanced one step at a time."""
+    """A scenario's receding-horizon simulation, advanced one step at a time.
 
-    def __init__(self, scenario: Scenario, solver=None) -> None:
+    Parameters
+    ----------
+    scenario
+        The validated scenario: the period, profiles, tariff and comfort bands, and the
+        plant and controller unless given.
+    solver
+        An :class:`~hvacsim.mpc.solver.IpoptSolver` for the scenario's controller instead
+        of the configured one (tests inject failing solvers this way).
+    plant
+        A :class:`~hvacsim.plants.Plant` to use instead of the scenario's.
+    controller
+        A :class:`~hvacsim.controllers.base.Controller` to use instead of the scenario's.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        solver=None,
+        *,
+        plant: Plant | None = None,
+        controller: Controller | None = None,
+    ) -> None:
         self.scenario = scenario
         self.structure = structure_of(scenario)
         self.profiles: Profiles = build_profiles(scenario)
         # what the controller is told: the forecast, or the truth itself
         perfect = scenario.controller.forecast == "perfect"
         self.told = self.profiles.truth if perfect else self.profiles.forecast
-        self.plant = Plant(self.structure)
-        self.controller = make_controller(scenario, self.structure, solver)
-        bat = scenario.battery
-        self.state = PlantState(
-            np.array(scenario.building.initial_temps_c(), dtype=float),
-            bat.soc_initial if bat is not None else None,
+        self.plant: Plant = plant if plant is not None else make_plant(scenario, self.structure)
+        self.controller: Controller = (
+            controller
+            if controller is not None
+            else make_controller(scenario, self.structure, solver)
         )
+        self.measurement: Measurement = self.plant.reset()
         self.k = 0
         self.n_steps = scenario.time.n_steps
         self.first_plan: Plan | None = None
@@ -109,16 +126,17 @@ class ClosedLoop:
         self.billing_period = billing_periods(self.profiles.index, scenario.tariff.billing_period)
 
     def window(self) -> int:
+        """Steps in the current prediction window."""
         if self.scenario.controller.horizon_mode == "shrinking":
             return self.n_steps - self.k
         return self.scenario.horizon_steps
 
     def forecast(self) -> StepData:
-        """The controller's view at the current step: measured state and forecast."""
+        """The controller's view at the current step: the measurement and the forecast."""
         k, w, p = self.k, self.window(), self.profiles
         sl = slice(k, k + w)
         fc = self.told.iloc[sl]
-        m = len(self.structure.supply_air_temp_c)
+        m = self.structure.n_zones
         band = slice(k + 1, k + w + 1)
         dist = fc[list(DISTURBANCE_COLUMNS)].to_numpy(float)
         margin = self.scenario.controller.comfort_margin_k
@@ -130,15 +148,16 @@ class ClosedLoop:
         same = period[k : k + w] == period[k]
         billed = (same & (np.arange(k, k + w) < self.n_steps)).astype(float)
         metered = [g for j, g in enumerate(self.grid_kw[:k]) if period[j] == period[k]]
+        occupied = p.occupied_fraction if p.occupied_fraction is not None else p.occupied
         return StepData(
-            x0=self.state.temps_c.copy(),
-            soc0=self.state.soc,
+            measurement=self.measurement,
             disturbances=dist,
             price_per_kwh=p.price_per_kwh[sl].copy(),
             load_kw=fc["load_kw"].to_numpy(float),
             pv_kw=fc["pv_kw"].to_numpy(float),
             temp_min_c=np.tile(p.temp_min_c[band][:, None] + margin, (1, m)),
             temp_max_c=np.tile(p.temp_max_c[band][:, None] - margin, (1, m)),
+            occupied=np.asarray(occupied[sl], dtype=float),
             peak_so_far_kw=max(metered, default=0.0),
             demand_billed=billed,
         )
@@ -149,21 +168,25 @@ class ClosedLoop:
         if k >= self.n_steps:
             raise RuntimeError(f"the run has ended: all {self.n_steps} steps are done")
         data = self.forecast()
-        decision = self.controller.step(self.state, data)
+        decision = self.controller.step(data)
         if k == 0:
             self.first_plan, self.first_data = decision.plan, data
         truth = Disturbance(**{c: float(p.truth.iloc[k][c]) for c in _DIST_FIELDS})
         fcst = Disturbance(**{c: float(self.told.iloc[k][c]) for c in _DIST_FIELDS})
-        meter, nxt = self.plant.step(self.state, decision.control, truth)
+        now = self.measurement
+        nxt = self.plant.step(decision.control, truth)
+        if nxt.meter is None:
+            raise RuntimeError("the plant's step returned a measurement without meter readings")
+        meter = nxt.meter
         price = float(p.price_per_kwh[k])
-        rooms = self.state.temps_c[self.structure.thermal.zone_index]
+        rooms = now.room_temps_c
         lo, hi = p.temp_min_c[k], p.temp_max_c[k]
         viol = np.maximum(np.nan_to_num(lo - rooms, nan=0.0), 0.0) + np.maximum(
             np.nan_to_num(rooms - hi, nan=0.0), 0.0
         )
         rec = StepRecord(
             step=k,
-            state=self.state,
+            measurement=now,
             decision=decision,
             meter=meter,
             truth=truth,
@@ -172,55 +195,68 @@ class ClosedLoop:
             cost=price * meter.grid_power_kw * self.structure.dt_h,
             comfort_violation_k=viol,
         )
-        self.state = nxt
+        self.measurement = nxt
         self.grid_kw.append(float(meter.grid_power_kw))
         self.k += 1
         return rec
 
     def checkpoint(self) -> dict[str, np.ndarray]:
         """Everything the loop needs to continue from the current step, as arrays."""
-        out = {"k": np.asarray(self.k), "temps_c": self.state.temps_c.copy()}
-        out["grid_kw"] = np.asarray(self.grid_kw, dtype=float)
-        if self.state.soc is not None:
-            out["soc"] = np.asarray(self.state.soc)
-        save = getattr(self.controller, "checkpoint", None)
-        if save is not None:
-            out.update({f"controller.{k}": v for k, v in save().items()})
+        out = {"k": np.asarray(self.k), "grid_kw": np.asarray(self.grid_kw, dtype=float)}
+        out.update({f"measurement.{k}": v for k, v in _measurement_arrays(self.measurement)})
+        out.update({f"plant.{k}": v for k, v in self.plant.checkpoint().items()})
+        out.update({f"controller.{k}": v for k, v in self.controller.checkpoint().items()})
         return out
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
         """Continue from a :meth:`checkpoint` of a loop built from the same scenario."""
         self.k = int(saved["k"])
-        soc = float(saved["soc"]) if "soc" in saved else None
-        self.state = PlantState(np.array(saved["temps_c"], dtype=float), soc)
-        if "grid_kw" in saved:
-            self.grid_kw = [float(g) for g in np.atleast_1d(saved["grid_kw"])]
-        elif self.structure.demand_charge_per_kw > 0 and self.k > 0:
-            raise ValueError("the checkpoint lacks the metered grid powers the demand charge needs")
-        else:  # a checkpoint written before they were kept; nothing depends on them
-            self.grid_kw = [0.0] * self.k
+        self.grid_kw = [float(g) for g in np.atleast_1d(saved["grid_kw"])]
         if len(self.grid_kw) != self.k:
             raise ValueError(
                 f"the checkpoint holds {len(self.grid_kw)} grid powers for step {self.k}"
             )
-        ctl = {
-            k.removeprefix("controller."): v
-            for k, v in saved.items()
-            if k.startswith("controller.")
-        }
-        load = getattr(self.controller, "restore", None)
-        if load is not None:
-            load(ctl)
-        elif ctl:
-            raise ValueError("the checkpoint holds controller state this controller cannot load")
+        self.plant.restore(_part(saved, "plant."))
+        self.measurement = _measurement_of(_part(saved, "measurement."))
+        self.controller.restore(_part(saved, "controller."))
 
-    def run(self, on_step: Callable[[StepRecord], None] | None = None) -> PlantState:
-        """Run to the end; ``on_step`` receives every step's record as it happens."""
+    def run(self, on_step: Callable[[StepRecord], None] | None = None) -> Measurement:
+        """Run to the end; ``on_step`` receives every step's record as it happens.
+
+        Returns the plant's measurement after the last step."""
         while self.k < self.n_steps:
             rec = self.advance()
             if on_step is not None:
                 on_step(rec)
-        return self.state
+        return self.measurement
+
+
+def _measurement_arrays(m: Measurement):
+    """A measurement's fields as (name, array) pairs (those that are not None)."""
+    yield "room_temps_c", np.asarray(m.room_temps_c, dtype=float)
+    if m.soc is not None:
+        yield "soc", np.asarray(m.soc)
+    if m.node_temps_c is not None:
+        yield "node_temps_c", np.asarray(m.node_temps_c, dtype=float)
+    if m.meter is not None:
+        yield "meter", np.array([getattr(m.meter, f.name) for f in fields(Meter)])
+
+
+def _measurement_of(saved: dict[str, np.ndarray]) -> Measurement:
+    """The measurement of :func:`_measurement_arrays`."""
+    meter = saved.get("meter")
+    return Measurement(
+        room_temps_c=np.array(saved["room_temps_c"], dtype=float),
+        soc=float(saved["soc"]) if "soc" in saved else None,
+        node_temps_c=np.array(saved["node_temps_c"], dtype=float)
+        if "node_temps_c" in saved
+        else None,
+        meter=None if meter is None else Meter(*(float(v) for v in meter)),
+    )
+
+
+def _part(saved: dict[str, np.ndarray], prefix: str) -> dict[str, np.ndarray]:
+    return {k.removeprefix(prefix): v for k, v in saved.items() if k.startswith(prefix)}
 
 
 _DIST_FIELDS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "pv_kw")

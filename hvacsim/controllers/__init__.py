@@ -1,16 +1,81 @@
-"""Controllers: each maps (measured state, forecast) to the control of the step."""
+"""Controllers: each maps a step's data (measurement and forecast) to the step's control.
+
+Every controller implements :class:`~hvacsim.controllers.base.Controller`. The scenario's
+``controller.kind`` chooses one by the name it is registered under; a kind's factory builds
+it from the scenario and the building's :class:`~hvacsim.system.Structure`. The built-in
+kinds are ``nl-empc`` (:mod:`~hvacsim.controllers.nl_empc`), ``linear-mpc``
+(:mod:`~hvacsim.controllers.linear_mpc`) and ``thermostat``
+(:mod:`~hvacsim.controllers.thermostat`); :func:`register_controller` adds one.
+"""
 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import replace
+from importlib import import_module
+from typing import TYPE_CHECKING, Any
 
-from hvacsim.controllers.base import Controller, Decision
-from hvacsim.mpc.problem import Structure
+from hvacsim.controllers.base import Controller
 from hvacsim.physics import rc_network
-from hvacsim.scenario import Scenario
+from hvacsim.system import Structure
+
+if TYPE_CHECKING:
+    from hvacsim.estimators import Estimator
+    from hvacsim.scenario import Scenario
 
 log = logging.getLogger(__name__)
+
+__all__ = [
+    "CONTROLLERS",
+    "Controller",
+    "ControllerFactory",
+    "make_controller",
+    "make_estimator",
+    "prediction_structure",
+    "register_controller",
+]
+
+# factory(scenario, structure, solver) -> controller; solver: an IpoptSolver to use instead
+# of the configured one (None: the scenario's), ignored by controllers that solve nothing
+ControllerFactory = Callable[["Scenario", Structure, Any], Controller]
+
+# controller kind -> its factory, or "module:function" of one (imported when first used)
+CONTROLLERS: dict[str, ControllerFactory | str] = {
+    "nl-empc": "hvacsim.controllers.nl_empc:make_nl_empc",
+    "linear-mpc": "hvacsim.controllers.linear_mpc:make_linear_mpc",
+    "thermostat": "hvacsim.controllers.thermostat:make_thermostat",
+}
+
+
+def register_controller(kind: str, factory: ControllerFactory) -> None:
+    """Make ``factory(scenario, structure, solver)`` the controller of ``kind``."""
+    CONTROLLERS[kind] = factory
+
+
+def make_controller(scenario: Scenario, structure: Structure, solver: Any = None) -> Controller:
+    """The controller that ``controller.kind`` names.
+
+    Parameters
+    ----------
+    scenario
+        The validated scenario.
+    structure
+        The building's structure (the plant's exact model; an MPC predicts with
+        :func:`prediction_structure` of it).
+    solver
+        An :class:`~hvacsim.mpc.solver.IpoptSolver` to use instead of the one the
+        scenario configures (tests inject failing solvers this way).
+    """
+    kind = scenario.controller.kind
+    try:
+        factory = CONTROLLERS[kind]
+    except KeyError:
+        raise ValueError(f"unknown controller kind {kind!r}; known: {sorted(CONTROLLERS)}") from None
+    if isinstance(factory, str):
+        module, _, name = factory.partition(":")
+        factory = CONTROLLERS[kind] = getattr(import_module(module), name)
+    return factory(scenario, structure, solver)
 
 
 def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
@@ -30,37 +95,16 @@ def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
     return replace(structure, thermal=thermal)
 
 
-def make_controller(scenario: Scenario, structure: Structure, solver=None) -> Controller:
-    """The controller that ``controller.kind`` names.
+def make_estimator(scenario: Scenario, structure: Structure) -> Estimator:
+    """The estimator of ``controller.estimator`` on the controller's model."""
+    from hvacsim.estimators import FullStateEstimator, KalmanFilter
 
-    solver: an :class:`~hvacsim.mpc.solver.IpoptSolver` to use instead of the one the
-    scenario configures (tests inject failing solvers this way).
-    """
-    kind = scenario.controller.kind
-    if kind in ("nl-empc", "linear-mpc"):
-        structure = prediction_structure(scenario, structure)
-    if kind == "nl-empc":
-        from hvacsim.controllers.nl_empc import NLEMPC
-        from hvacsim.mpc.solver import IpoptSolver
-
-        cfg = scenario.controller.solver
-        return NLEMPC(
-            structure,
-            solver
-            or IpoptSolver(
-                cfg.name, cfg.options, reuse_nlp=cfg.reuse_nlp, warm_options=cfg.warm_options
-            ),
-            warm_start=scenario.controller.warm_start,
-        )
-    if kind == "thermostat":
-        from hvacsim.controllers.thermostat import make_thermostat
-
-        return make_thermostat(scenario, structure)
-    if kind == "linear-mpc":
-        from hvacsim.controllers.linear_mpc import make_linear_mpc
-
-        return make_linear_mpc(scenario, structure, solver)
-    raise ValueError(f"unknown controller kind {kind!r}")
-
-
-__all__ = ["Controller", "Decision", "make_controller", "prediction_structure"]
+    cfg = getattr(scenario.controller, "estimator", None)
+    if cfg is None or cfg.kind == "full-state":
+        return FullStateEstimator()
+    return KalmanFilter(
+        structure,
+        initial_std_k=cfg.initial_std_k,
+        process_std_k=cfg.process_std_k,
+        measurement_std_k=cfg.measurement_std_k,
+    )

@@ -1,37 +1,36 @@
-"""What every controller returns, and the interface the closed loop relies on."""
+"""The interface the closed loop relies on: every controller implements :class:`Controller`."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
-from hvacsim.mpc.problem import Plan, StepData
-from hvacsim.plant import Control, PlantState
+import numpy as np
 
+from hvacsim.system import Decision, StepData
 
-@dataclass(frozen=True)
-class Decision:
-    control: Control
-    plan: Plan | None  # the solve's plan (None when it fell back)
-    status: str  # 'optimal', 'acceptable', 'fallback-shifted-plan: …', 'fallback-safe-rule: …'
-    iterations: int | None
-    objective: float
-    solve_time_s: float  # wall time of the whole controller step [s]
-    solver_time_s: float  # wall time of the solver call alone [s]
-    ipopt_time_s: float | None = None  # of which inside Ipopt, without model callbacks [s]
-    retried_cold: bool = False  # the warm-started solve failed and was solved again cold
-
-    @property
-    def failed(self) -> bool:
-        return self.status.startswith("fallback")
+__all__ = ["Controller"]
 
 
+@runtime_checkable
 class Controller(Protocol):
-    """Maps the measured state and the forecast of the window to the step's control.
+    """Maps a step's data (measurement, forecast of the window, prices, comfort bands)
+    to the step's control.
 
-    A controller that carries anything from one step to the next (a plan to warm-start
-    from, an integral term) also has ``checkpoint() -> dict[str, numpy.ndarray]`` and
-    ``restore(saved)``, so that a resumed run continues exactly where it stopped.
+    A controller reads nothing but its :class:`~hvacsim.system.StepData` at each step
+    (and what it was configured with). Whatever it carries from one step to the next (a
+    plan to warm-start from, an integral term, an estimator's state) it gives as arrays in
+    :meth:`checkpoint` and takes back in :meth:`restore`, so that a resumed run continues
+    exactly where it stopped.
     """
 
-    def step(self, state: PlantState, data: StepData) -> Decision: ...
+    def step(self, data: StepData) -> Decision:
+        """The decision of the step that ``data`` describes."""
+        ...
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """What the controller carries to the next step, as arrays."""
+        ...
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Continue from a :meth:`checkpoint` of a controller configured the same way."""
+        ...

@@ -19,15 +19,14 @@ import time
 
 import numpy as np
 
-from hvacsim.controllers.base import Decision
 from hvacsim.controllers.nl_empc import RecedingHorizonMPC
 from hvacsim.errors import ScenarioError
+from hvacsim.estimators import Estimator
 from hvacsim.mpc import linear_model as lin
 from hvacsim.mpc import model as mpc_model
-from hvacsim.mpc.problem import StepData, Structure
 from hvacsim.mpc.solver import IpoptSolver
-from hvacsim.plant import PlantState
 from hvacsim.scenario import Scenario
+from hvacsim.system import Decision, StepData, Structure
 
 log = logging.getLogger(__name__)
 
@@ -55,8 +54,9 @@ class LinearMPC(RecedingHorizonMPC):
         room_temp_c: np.ndarray,
         outdoor_temp_c: float | None,
         warm_start: bool = True,
+        estimator: Estimator | None = None,
     ) -> None:
-        super().__init__(structure, solver, warm_start)
+        super().__init__(structure, solver, warm_start, estimator)
         self._flow_kg_s = np.asarray(flow_kg_s, dtype=float)
         self._room_temp_c = np.asarray(room_temp_c, dtype=float)
         self._outdoor_temp_c = outdoor_temp_c
@@ -101,20 +101,22 @@ class LinearMPC(RecedingHorizonMPC):
             self.linearised = None
             self._models.clear()
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
+    def step(self, data: StepData) -> Decision:
+        """Estimate the initial state, solve the window's LP, apply its first control."""
         t0 = time.perf_counter()
+        x0 = self.estimator.estimate(data)
         lm = self._linearised_for(data)
         st, mdl = self._model_for(data.horizon_steps, lm)
-        start = lin.start_values(st, lm, data, self._guess(data.horizon_steps))
-        result = self.solver.solve(mdl, mpc_model.data_values(st, data), start)
-        return self._decide(t0, st, result, state, data, lin.plan_powers(lm))
+        start = lin.start_values(st, lm, data, x0, self._guess(data.horizon_steps))
+        result = self.solver.solve(mdl, mpc_model.data_values(st, data, x0), start)
+        return self._decide(t0, st, result, data, lin.plan_powers(lm))
 
 
 def operating_flow_kg_s(scenario: Scenario, structure: Structure) -> np.ndarray:
     """u0 of each zone [kg/s]: the configured flow, or the middle of the zone's range; a
     :class:`~hvacsim.errors.ScenarioError` if a configured flow is outside a zone's range."""
     u0 = scenario.controller.linearisation.flow_kg_s
-    lo, hi = structure.flow_min_kg_s, structure.flow_max_kg_s
+    lo, hi = structure.air_handler.flow_min_kg_s, structure.air_handler.flow_max_kg_s
     if u0 is None:
         return 0.5 * (lo + hi)
     names = structure.thermal.zone_names
@@ -134,14 +136,18 @@ def operating_room_temp_c(scenario: Scenario, structure: Structure) -> np.ndarra
     if y0 is None:
         lo, hi = scenario.occupancy.comfort_occupied_c
         y0 = 0.5 * (lo + hi)
-    return np.full(len(structure.supply_air_temp_c), float(y0))
+    return np.full(structure.n_zones, float(y0))
 
 
 def make_linear_mpc(
     scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
 ) -> LinearMPC:
-    """The linear MPC of a scenario. ``solver`` replaces the configured one (tests)."""
+    """The linear MPC of a scenario, predicting with :func:`prediction_structure`.
+    ``solver`` replaces the configured one (tests)."""
+    from hvacsim.controllers import make_estimator, prediction_structure
+
     cfg = scenario.controller
+    structure = prediction_structure(scenario, structure)
     if solver is None:
         solver = IpoptSolver(cfg.solver.name, {**LP_OPTIONS, **cfg.solver.options})
     return LinearMPC(
@@ -151,4 +157,5 @@ def make_linear_mpc(
         room_temp_c=operating_room_temp_c(scenario, structure),
         outdoor_temp_c=cfg.linearisation.outdoor_temp_c,
         warm_start=cfg.warm_start,
+        estimator=make_estimator(scenario, structure),
     )

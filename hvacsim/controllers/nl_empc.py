@@ -11,40 +11,38 @@ from __future__ import annotations
 
 import logging
 import time
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import brentq
 
-from hvacsim.controllers.base import Decision
+from hvacsim.estimators import Estimator, FullStateEstimator
 from hvacsim.mpc import model as mpc_model
-from hvacsim.mpc.problem import PLAN_FIELDS, Plan, StepData, Structure
 from hvacsim.mpc.solver import IpoptSolver, SolveResult
-from hvacsim.physics import hvac
-from hvacsim.plant import Control, PlantState
+from hvacsim.system import PLAN_FIELDS, Control, Decision, Plan, StepData, Structure
+
+if TYPE_CHECKING:
+    from hvacsim.scenario import Scenario
 
 log = logging.getLogger(__name__)
 
 
-def safe_rule(st: Structure, state: PlantState, data: StepData) -> Control:
-    """The rule used when no plan is at hand: battery idle; in each zone whose room is
-    above the next step's upper comfort limit, full flow, otherwise minimum flow; flows
-    scaled down together if the forecast HVAC power would exceed its maximum."""
-    rooms = state.temps_c[st.thermal.zone_index]
+def safe_rule(st: Structure, data: StepData) -> Control:
+    """The rule used when no plan is at hand: battery idle; in each zone whose measured
+    room is above the next step's upper comfort limit, full flow, otherwise minimum flow;
+    flows scaled down together if the forecast HVAC power would exceed its maximum."""
+    ahu = st.air_handler
+    rooms = data.measurement.room_temps_c
     hot = ~np.isnan(data.temp_max_c[0]) & (rooms > np.nan_to_num(data.temp_max_c[0], nan=np.inf))
-    flow = np.where(hot, st.flow_max_kg_s, st.flow_min_kg_s)
+    flow = np.where(hot, ahu.flow_max_kg_s, ahu.flow_min_kg_s)
     t_out = data.disturbances[0, 0]
 
-    def power(scale: float) -> float:
-        f = st.flow_min_kg_s + scale * (flow - st.flow_min_kg_s)
-        fan = np.sum(hvac.fan_power_kw(f, st.fan_rated_power_w, st.fan_rated_flow_kg_s))
-        chil = hvac.chiller_power_kw(
-            f, rooms, t_out, st.supply_air_temp_c, st.cp_air_j_per_kg_k, st.cop, st.return_ratio
-        )
-        return fan + chil - st.hvac_power_max_kw
+    def excess(scale: float) -> float:
+        return ahu.power_kw(ahu.scaled_flows(flow, scale), rooms, t_out) - ahu.power_max_kw
 
-    if hot.any() and power(1.0) > 0 and power(0.0) < 0:
-        s = brentq(power, 0.0, 1.0, xtol=1e-9)
-        flow = st.flow_min_kg_s + s * (flow - st.flow_min_kg_s)
+    if hot.any() and excess(1.0) > 0 and excess(0.0) < 0:
+        s = brentq(excess, 0.0, 1.0, xtol=1e-9)
+        flow = ahu.scaled_flows(flow, s)
         log.info("safe rule: flows scaled to %.3f of full to respect hvac_power_max_kw", s)
     return Control(flow_kg_s=flow, battery_power_kw=0.0)
 
@@ -53,17 +51,24 @@ class RecedingHorizonMPC:
     """What the NL-EMPC and the linear MPC share: the plan followed, its warm-start
     guess, its checkpoint and a step's decision with its fallbacks."""
 
-    def __init__(self, structure: Structure, solver: IpoptSolver, warm_start: bool = True) -> None:
+    def __init__(
+        self,
+        structure: Structure,
+        solver: IpoptSolver,
+        warm_start: bool = True,
+        estimator: Estimator | None = None,
+    ) -> None:
         self.base = structure
         self.solver = solver
         self.warm_start = warm_start
+        self.estimator: Estimator = estimator if estimator is not None else FullStateEstimator()
         self._models: dict[int, tuple[Structure, object]] = {}
         self._previous: Plan | None = None  # last plan actually followed
 
     def _guess(self, horizon: int) -> Plan | None:
         """The previous plan shifted by one step and fitted to ``horizon`` (warm start)."""
         if self.warm_start and self._previous is not None:
-            return _fit(self._previous.shifted(1), horizon)
+            return self._previous.shifted(1).trimmed(horizon)
         return None
 
     def _checkpoint_plan(self) -> dict[str, np.ndarray]:
@@ -72,6 +77,7 @@ class RecedingHorizonMPC:
             for name in PLAN_FIELDS:
                 out[f"plan.{name}"] = np.asarray(getattr(self._previous, name))
             out["plan.objective"] = np.asarray(self._previous.objective)
+        out.update({f"estimator.{k}": v for k, v in self.estimator.checkpoint().items()})
         return out
 
     def _restore_plan(self, saved: dict[str, np.ndarray]) -> None:
@@ -80,13 +86,15 @@ class RecedingHorizonMPC:
                 **{name: np.array(saved[f"plan.{name}"]) for name in PLAN_FIELDS},
                 objective=float(saved["plan.objective"]),
             )
+        self.estimator.restore(
+            {k.removeprefix("estimator."): v for k, v in saved.items() if k.startswith("estimator.")}
+        )
 
     def _decide(
         self,
         t0: float,
         st: Structure,
         result: SolveResult,
-        state: PlantState,
         data: StepData,
         powers: mpc_model.PlanPowers = mpc_model.nl_plan_powers,
     ) -> Decision:
@@ -96,20 +104,20 @@ class RecedingHorizonMPC:
         if result.usable:
             plan = mpc_model.plan_from_values(st, result.values, result.objective, powers)
             self._previous = plan
-            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            control = plan.first_control()
             status, objective = result.status, plan.objective
         else:
             plan, objective = None, float("nan")
             if self._previous is not None and len(self._previous.battery_power_kw) > 1:
                 self._previous = self._previous.shifted(1)
-                p = self._previous
-                control = Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
+                control = self._previous.first_control()
                 status = f"fallback-shifted-plan: {result.status}"
             else:
                 self._previous = None
-                control = safe_rule(st, state, data)
+                control = safe_rule(st, data)
                 status = f"fallback-safe-rule: {result.status}"
             log.warning("solve ended %s (%s); %s", result.status, result.message, status)
+        self.estimator.applied(control, data)
         return Decision(
             control=control,
             plan=plan,
@@ -154,35 +162,32 @@ class NLEMPC(RecedingHorizonMPC):
             if "duals.0" in saved:
                 self.solver.set_warm_state(mdl, tuple(saved[f"duals.{i}"] for i in range(3)))
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
+    def step(self, data: StepData) -> Decision:
+        """Estimate the initial state, solve the window's NLP, apply its first control."""
         t0 = time.perf_counter()
+        x0 = self.estimator.estimate(data)
         st, mdl = self._model_for(data.horizon_steps)
         guess = self._guess(data.horizon_steps)
         # multipliers shift along with the primal point only while the window keeps its
         # length (a shrinking horizon builds a new model, whose solver starts cold)
         self.solver.warm_duals = guess is not None
-        start = mpc_model.start_values(st, data, guess)
-        result = self.solver.solve(mdl, mpc_model.data_values(st, data), start)
-        return self._decide(t0, st, result, state, data)
+        start = mpc_model.start_values(st, data, x0, guess)
+        result = self.solver.solve(mdl, mpc_model.data_values(st, data, x0), start)
+        return self._decide(t0, st, result, data)
 
 
-def _fit(plan: Plan, horizon: int) -> Plan:
-    """Trim (shrinking horizon) a plan to ``horizon`` steps."""
-    w = len(plan.battery_power_kw)
-    if w == horizon:
-        return plan
-    if w < horizon:
-        raise ValueError("a plan cannot be lengthened")
-    return Plan(
-        temps_c=plan.temps_c[: horizon + 1],
-        soc=plan.soc[: horizon + 1],
-        flow_kg_s=plan.flow_kg_s[:horizon],
-        battery_power_kw=plan.battery_power_kw[:horizon],
-        fan_power_kw=plan.fan_power_kw[:horizon],
-        chiller_power_kw=plan.chiller_power_kw[:horizon],
-        hvac_power_kw=plan.hvac_power_kw[:horizon],
-        grid_power_kw=plan.grid_power_kw[:horizon],
-        pv_curtailed_kw=plan.pv_curtailed_kw[:horizon],
-        slack_k=plan.slack_k[: horizon + 1],
-        objective=plan.objective,
-    )
+def make_nl_empc(scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None) -> NLEMPC:
+    """The NL-EMPC of a scenario, predicting with :func:`prediction_structure`; ``solver``
+    replaces the configured one (tests)."""
+    from hvacsim.controllers import make_estimator, prediction_structure
+
+    cfg = scenario.controller
+    st = prediction_structure(scenario, structure)
+    if solver is None:
+        solver = IpoptSolver(
+            cfg.solver.name,
+            cfg.solver.options,
+            reuse_nlp=cfg.solver.reuse_nlp,
+            warm_options=cfg.solver.warm_options,
+        )
+    return NLEMPC(st, solver, warm_start=cfg.warm_start, estimator=make_estimator(scenario, st))

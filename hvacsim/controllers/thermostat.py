@@ -29,12 +29,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from hvacsim.controllers.base import Decision
+from hvacsim.components.air_handler import AirHandler
+from hvacsim.components.battery import Battery
 from hvacsim.errors import ScenarioError
-from hvacsim.mpc.problem import BatteryParams, StepData, Structure
-from hvacsim.physics import hvac, schedule
-from hvacsim.plant import Control, PlantState
-from hvacsim.scenario import Scenario, parse_clock
+from hvacsim.scenario import Scenario
+from hvacsim.system import Control, Decision, StepData, Structure
 
 log = logging.getLogger(__name__)
 
@@ -54,47 +53,27 @@ class ThermostatLaw:
     integral_time_s: float | None
 
 
-def hvac_power_kw(
-    st: Structure, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
-) -> float:
-    """P_H = fan + chiller power of the flows [kW] at room temperatures ``rooms_c`` [°C] and
-    outdoor temperature ``t_out_c`` [°C]."""
-    fan = float(np.sum(hvac.fan_power_kw(flow_kg_s, st.fan_rated_power_w, st.fan_rated_flow_kg_s)))
-    chiller = hvac.chiller_power_kw(
-        flow_kg_s,
-        rooms_c,
-        t_out_c,
-        st.supply_air_temp_c,
-        st.cp_air_j_per_kg_k,
-        st.cop,
-        st.return_ratio,
-    )
-    return fan + chiller
-
-
 def limit_hvac_power(
-    st: Structure, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
+    ahu: AirHandler, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
 ) -> np.ndarray:
     """The flows [kg/s] scaled down together towards u_min until P_H ≤ P_H,max (at the
     given room and outdoor temperatures [°C]); unchanged if they already respect it."""
-    umin = st.flow_min_kg_s
 
     def excess(scale: float) -> float:
-        return hvac_power_kw(st, umin + scale * (flow_kg_s - umin), rooms_c, t_out_c) - (
-            st.hvac_power_max_kw
-        )
+        flows = ahu.scaled_flows(flow_kg_s, scale)
+        return float(ahu.power_kw(flows, rooms_c, t_out_c)) - ahu.power_max_kw
 
     if excess(1.0) <= 0.0:
         return flow_kg_s
     if excess(0.0) >= 0.0:  # even the minimum flow is too much: run at the minimum
-        return umin.copy()
+        return ahu.flow_min_kg_s.copy()
     s = brentq(excess, 0.0, 1.0, xtol=1e-12)
-    return umin + s * (flow_kg_s - umin)
+    return ahu.scaled_flows(flow_kg_s, s)
 
 
 def pi_flow(
     law: ThermostatLaw,
-    st: Structure,
+    ahu: AirHandler,
     rooms_c: np.ndarray,
     integral_k_s: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -106,12 +85,12 @@ def pi_flow(
     """
     e = rooms_c - law.setpoint_c
     i_term = 0.0 if law.integral_time_s is None else integral_k_s / law.integral_time_s
-    raw = st.flow_min_kg_s + law.proportional_gain_kg_s_per_k * (e + i_term)
-    return raw, np.clip(raw, st.flow_min_kg_s, st.flow_max_kg_s), e
+    raw = ahu.flow_min_kg_s + law.proportional_gain_kg_s_per_k * (e + i_term)
+    return raw, np.clip(raw, ahu.flow_min_kg_s, ahu.flow_max_kg_s), e
 
 
 def battery_rule_kw(
-    bat: BatteryParams,
+    bat: Battery,
     soc: float,
     price_per_kwh: float,
     cheapest_per_kwh: float,
@@ -128,67 +107,58 @@ def battery_rule_kw(
     """
     if dearest_per_kwh <= cheapest_per_kwh:
         return 0.0
-    kept = (1.0 - bat.decay_per_step) * soc
     if np.isclose(price_per_kwh, cheapest_per_kwh, rtol=0.0, atol=1e-12):
-        eta = bat.efficiency if bat.model == "paper" else bat.charge_efficiency
-        room_kwh = max(0.0, bat.soc_max - kept) * bat.capacity_kwh
-        return float(min(bat.charge_max_kw, room_kwh / (eta * dt_h)))
+        return bat.charge_limit_kw(soc, dt_h)
     if np.isclose(price_per_kwh, dearest_per_kwh, rtol=0.0, atol=1e-12):
-        stored_kwh = max(0.0, kept - bat.soc_min) * bat.capacity_kwh
-        # energy delivered per unit of SOC: ρ (paper) or η_d (split)
-        if bat.model == "paper":
-            deliverable_kw = stored_kwh / (bat.efficiency * dt_h)
-        else:
-            deliverable_kw = stored_kwh * bat.discharge_efficiency / dt_h
-        return -float(min(bat.discharge_max_kw, deliverable_kw, max(0.0, demand_kw)))
+        return -float(min(bat.discharge_limit_kw(soc, dt_h), max(0.0, demand_kw)))
     return 0.0
 
 
 class Thermostat:
     """The rule-based baseline controller (no optimisation).
 
-    occupied: occupancy of each step of the run, in the order in which :meth:`step` is
-    called (the closed loop calls it once per step, from step 0); cheapest_per_kwh,
-    dearest_per_kwh: the tariff's lowest and highest prices [currency/kWh].
+    Parameters
+    ----------
+    structure
+        The building's equipment (air handlers, battery) and step.
+    law
+        The PI law.
+    cheapest_per_kwh, dearest_per_kwh
+        The prices at which the battery charges and discharges [currency/kWh] (the
+        tariff's lowest and highest).
     """
 
     def __init__(
         self,
         structure: Structure,
         law: ThermostatLaw,
-        occupied: np.ndarray,
         cheapest_per_kwh: float,
         dearest_per_kwh: float,
     ) -> None:
         self.st = structure
         self.law = law
-        self.occupied = np.asarray(occupied, dtype=bool)
         self.cheapest_per_kwh = float(cheapest_per_kwh)
         self.dearest_per_kwh = float(dearest_per_kwh)
-        self.k = 0  # the step the next call is for
-        self.integral_k_s = np.zeros(len(structure.supply_air_temp_c))
+        self.integral_k_s = np.zeros(structure.n_zones)
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the thermostat carries to the next step: its step count and integral."""
-        return {"k": np.asarray(self.k), "integral_k_s": self.integral_k_s.copy()}
+        """What the thermostat carries to the next step: its integral."""
+        return {"integral_k_s": self.integral_k_s.copy()}
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
         """Continue from a :meth:`checkpoint` (a resumed run)."""
-        self.k = int(saved["k"])
         self.integral_k_s = np.array(saved["integral_k_s"], dtype=float)
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
+    def step(self, data: StepData) -> Decision:
+        """The PI law on the measured rooms while occupied, HVAC off otherwise; the
+        time-of-use battery rule."""
         t0 = time.perf_counter()
-        st = self.st
-        if self.k >= len(self.occupied):
-            raise RuntimeError(
-                f"thermostat called for step {self.k} of a {len(self.occupied)}-step run"
-            )
-        rooms = state.temps_c[st.thermal.zone_index]
+        st, ahu = self.st, self.st.air_handler
+        rooms = np.asarray(data.measurement.room_temps_c, dtype=float)
         t_out = float(data.disturbances[0, 0])
-        if self.occupied[self.k]:
-            raw, flow, e = pi_flow(self.law, st, rooms, self.integral_k_s)
-            flow = limit_hvac_power(st, flow, rooms, t_out)
+        if data.occupied[0] > 0:
+            raw, flow, e = pi_flow(self.law, ahu, rooms, self.integral_k_s)
+            flow = limit_hvac_power(ahu, flow, rooms, t_out)
             # anti-windup: integrate only where the flow is not held at a limit that
             # the error pushes against
             pushing_up = (e > 0) & (flow < raw - 1e-12)
@@ -202,23 +172,23 @@ class Thermostat:
             self.integral_k_s = np.zeros_like(rooms)
         p_bat = 0.0
         if st.battery is not None:
-            if state.soc is None:
-                raise ValueError("the structure has a battery but the state no SOC")
+            soc = data.measurement.soc
+            if soc is None:
+                raise ValueError("the structure has a battery but the measurement no SOC")
             demand = (
-                hvac_power_kw(st, flow, rooms, t_out)
+                float(ahu.power_kw(flow, rooms, t_out))
                 + float(data.load_kw[0])
                 - float(data.pv_kw[0])
             )
             p_bat = battery_rule_kw(
                 st.battery,
-                state.soc,
+                soc,
                 float(data.price_per_kwh[0]),
                 self.cheapest_per_kwh,
                 self.dearest_per_kwh,
                 st.dt_h,
                 demand,
             )
-        self.k += 1
         return Decision(
             control=Control(flow_kg_s=flow, battery_power_kw=p_bat),
             plan=None,
@@ -246,17 +216,15 @@ def setpoint_of(scenario: Scenario) -> float:
     return float(sp)
 
 
-def make_thermostat(scenario: Scenario, structure: Structure) -> Thermostat:
-    """The thermostat of a scenario: its law, the run's occupancy and the tariff's extremes."""
+def make_thermostat(scenario: Scenario, structure: Structure, solver: object = None) -> Thermostat:
+    """The thermostat of a scenario: its law and the tariff's extreme prices (``solver``
+    is not used: the thermostat solves nothing)."""
     cfg = scenario.controller.thermostat
     law = ThermostatLaw(
         setpoint_c=setpoint_of(scenario),
         proportional_gain_kg_s_per_k=cfg.proportional_gain_kg_s_per_k,
         integral_time_s=cfg.integral_time_s,
     )
-    index = scenario.time.index(scenario.time.n_steps)
-    spans = [(parse_clock(a), parse_clock(b)) for a, b in scenario.occupancy.occupied]
-    occupied = schedule.in_intervals(schedule.minutes_of_day(index), spans)
     prices = [float(p) for _, _, p in scenario.tariff.tou]
     log.info(
         "thermostat: set-point %.2f °C, K_p %.3g kg/s per K, T_i %s; battery charges at "
@@ -268,4 +236,4 @@ def make_thermostat(scenario: Scenario, structure: Structure) -> Thermostat:
         max(prices),
         scenario.tariff.currency,
     )
-    return Thermostat(structure, law, occupied, min(prices), max(prices))
+    return Thermostat(structure, law, min(prices), max(prices))

@@ -20,7 +20,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import OutputExistsError
-from hvacsim.mpc.problem import Plan, StepData
+from hvacsim.system import Plan, StepData
 
 TRACE = "trace.csv"
 PLAN = "plan.csv"

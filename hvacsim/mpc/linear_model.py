@@ -30,7 +30,7 @@ import numpy as np
 import pyomo.environ as pyo
 
 from hvacsim.mpc import model as mpc_model
-from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.system import Plan, StepData, Structure
 
 T_OUT = 0
 
@@ -113,29 +113,29 @@ def linearise(st: Structure, point: OperatingPoint) -> LinearisedModel:
     th = st.thermal
     u0 = np.asarray(point.flow_kg_s, dtype=float)
     y0 = np.asarray(point.room_temp_c, dtype=float)
-    m = len(st.supply_air_temp_c)
+    m = st.n_zones
     if u0.shape != (m,) or y0.shape != (m,):
         raise ValueError(
             f"the operating point needs one flow and one room temperature per zone ({m})"
         )
-    ts, t0 = st.supply_air_temp_c, float(point.outdoor_temp_c)
-    k = st.cp_air_j_per_kg_k / st.cop / 1000.0  # kW per (kg/s · K)
-    dp = st.return_ratio
-    pr_kw, ur = st.fan_rated_power_w / 1000.0, st.fan_rated_flow_kg_s
-    mixed_minus_supply = dp * y0 + (1.0 - dp) * t0 - ts
+    t0 = float(point.outdoor_temp_c)
+    ahu = st.air_handler
+    dv_du, dv_dy, v_offset = ahu.room_input_tangent(u0, y0)
+    fan_kw, fan_kw_per_kg_s = ahu.fan_tangent(u0)
+    chiller_kw, per_kg_s, per_k_room, per_k_out = ahu.chiller_tangent(u0, y0, t0)
     return LinearisedModel(
         point=OperatingPoint(u0.copy(), y0.copy(), t0),
-        a=th.a - th.b @ np.diag(u0) @ th.c,
-        b=th.b @ np.diag(ts - y0),
-        offset_c=th.b @ (u0 * y0),
+        a=th.a + th.b @ np.diag(dv_dy) @ th.c,
+        b=th.b @ np.diag(dv_du),
+        offset_c=th.b @ v_offset,
         e=th.e.copy(),
         c=th.c.copy(),
-        fan_kw=-2.0 * pr_kw * (u0 / ur) ** 3,
-        fan_kw_per_kg_s=3.0 * pr_kw * u0**2 / ur**3,
-        chiller_kw=float(-k * np.sum(dp * u0 * y0) - k * (1.0 - dp) * np.sum(u0) * t0),
-        chiller_kw_per_kg_s=k * mixed_minus_supply,
-        chiller_kw_per_k_room=k * dp * u0,
-        chiller_kw_per_k_out=float(k * (1.0 - dp) * np.sum(u0)),
+        fan_kw=fan_kw,
+        fan_kw_per_kg_s=fan_kw_per_kg_s,
+        chiller_kw=chiller_kw,
+        chiller_kw_per_kg_s=per_kg_s,
+        chiller_kw_per_k_room=per_k_room,
+        chiller_kw_per_k_out=per_k_out,
     )
 
 
@@ -157,7 +157,7 @@ def build_model(st: Structure, lm: LinearisedModel) -> pyo.ConcreteModel:
     mpc_model.declare_sets(mdl, st)
     mpc_model.declare_data(mdl, st)
     mpc_model.add_states(mdl, st)
-    mdl.ph = pyo.Var(mdl.K, bounds=(0.0, st.hvac_power_max_kw), initialize=0.0)
+    mdl.ph = pyo.Var(mdl.K, bounds=(0.0, st.air_handler.power_max_kw), initialize=0.0)
 
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
@@ -203,14 +203,15 @@ def initialize(
     st: Structure,
     lm: LinearisedModel,
     data: StepData,
+    x0: np.ndarray,
     guess: Plan | None,
 ) -> None:
     """Set the model's variables to :func:`start_values`."""
-    mpc_model.write_values(mdl, start_values(st, lm, data, guess))
+    mpc_model.write_values(mdl, start_values(st, lm, data, x0, guess))
 
 
 def start_values(
-    st: Structure, lm: LinearisedModel, data: StepData, guess: Plan | None
+    st: Structure, lm: LinearisedModel, data: StepData, x0: np.ndarray, guess: Plan | None
 ) -> dict[str, np.ndarray]:
     """Ipopt's starting point: a shifted previous plan, or a cold start
     (:func:`hvacsim.mpc.model.start_values`).
@@ -223,16 +224,16 @@ def start_values(
     W = st.horizon_steps
 
     def rollout(flows: np.ndarray) -> np.ndarray:
-        temps = np.empty((W + 1, len(data.x0)))
-        temps[0] = data.x0
+        temps = np.empty((W + 1, len(x0)))
+        temps[0] = x0
         for k in range(W):
             temps[k + 1] = lm.predict(temps[k], flows[k], data.disturbances[k])
         return temps
 
-    out = mpc_model.start_values(st, data, guess, cold_temps=rollout)
+    out = mpc_model.start_values(st, data, x0, guess, cold_temps=rollout)
     out["pcurt"] = np.minimum(out["pcurt"], data.pv_kw)
     fan, chiller = tangent_powers(lm, st, out["u"], out["x"], data.disturbances)
-    out["ph"] = np.minimum(np.maximum(0.0, fan + chiller), st.hvac_power_max_kw)
+    out["ph"] = np.minimum(np.maximum(0.0, fan + chiller), st.air_handler.power_max_kw)
     mpc_model.start_grid(st, data, out, mpc_model.net_power_kw(st, data, out, out["ph"]))
     return out
 

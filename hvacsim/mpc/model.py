@@ -20,8 +20,7 @@ from collections.abc import Callable
 import numpy as np
 import pyomo.environ as pyo
 
-from hvacsim.mpc.problem import Plan, StepData, Structure
-from hvacsim.physics import hvac
+from hvacsim.system import Plan, StepData, Structure
 
 T_OUT, SOLAR, GAIN = 0, 1, 2
 
@@ -32,39 +31,34 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     n, m = len(th.node_names), len(th.zone_names)
     room = th.zone_index
     A, B = th.a, th.b
+    ahu = st.air_handler
     mdl = pyo.ConcreteModel(name="nl_empc")
     declare_sets(mdl, st)
     declare_data(mdl, st)
     add_states(mdl, st)
 
-    def v(b, k, z):  # u ∘ (T_s − y): the bilinear term
-        return b.u[k, z] * (st.supply_air_temp_c[z] - b.x[k, room[z]])
+    def flows(b, k):
+        return [b.u[k, z] for z in range(m)]
+
+    def rooms(b, k):
+        return [b.x[k, room[z]] for z in range(m)]
 
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
+        v = ahu.room_input(flows(b, k), rooms(b, k))  # u ∘ (T_s − y): the bilinear term
         return b.x[k + 1, i] == (
             sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
-            + sum(B[i, z] * v(b, k, z) for z in range(m) if B[i, z] != 0.0)
+            + sum(B[i, z] * v[z] for z in range(m) if B[i, z] != 0.0)
             + b.w[k, i]
         )
 
-    ca_cop_kw = st.cp_air_j_per_kg_k / st.cop / 1000.0
-    dp = st.return_ratio
-
     @mdl.Expression(mdl.K)
     def chiller(b, k):
-        return ca_cop_kw * sum(
-            b.u[k, z]
-            * (dp * b.x[k, room[z]] + (1.0 - dp) * b.d[k, T_OUT] - st.supply_air_temp_c[z])
-            for z in range(m)
-        )
+        return ahu.chiller_power_kw(flows(b, k), rooms(b, k), b.d[k, T_OUT])
 
     @mdl.Expression(mdl.K)
     def fan(b, k):
-        return sum(
-            st.fan_rated_power_w[z] / 1000.0 * (b.u[k, z] / st.fan_rated_flow_kg_s[z]) ** 3
-            for z in range(m)
-        )
+        return ahu.fan_power_kw(flows(b, k))
 
     @mdl.Expression(mdl.K)
     def hvac(b, k):
@@ -72,7 +66,7 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
 
     @mdl.Constraint(mdl.K)
     def hvac_limits(b, k):
-        return pyo.inequality(0.0, b.hvac[k], st.hvac_power_max_kw)
+        return pyo.inequality(0.0, b.hvac[k], ahu.power_max_kw)
 
     add_battery(mdl, st)
     add_grid_comfort_and_objective(mdl, st, lambda k: mdl.hvac[k])
@@ -134,24 +128,24 @@ def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
     sees new data.
     Their names are listed in ``mdl.data_names``; :func:`load_data` writes them."""
     mdl.data_names = []
-    _data(mdl, "x0", mdl.N)
-    _data(mdl, "d", mdl.K, mdl.D)
+    declare_datum(mdl, "x0", mdl.N)
+    declare_datum(mdl, "d", mdl.K, mdl.D)
     # the disturbances' forcing of each node, w[k] = E d[k] (one datum per dynamics row
     # instead of three products; d itself enters the chiller power through T_out)
-    _data(mdl, "w", mdl.K, mdl.N)
-    _data(mdl, "price", mdl.K)
-    _data(mdl, "pload", mdl.K)
-    _data(mdl, "pv", mdl.K)
-    _data(mdl, "tmin", mdl.J1, mdl.Z)
-    _data(mdl, "tmax", mdl.J1, mdl.Z)
-    _data(mdl, "wmin", mdl.J1, mdl.Z)  # 1 = the band has this limit at that step
-    _data(mdl, "wmax", mdl.J1, mdl.Z)
+    declare_datum(mdl, "w", mdl.K, mdl.N)
+    declare_datum(mdl, "price", mdl.K)
+    declare_datum(mdl, "pload", mdl.K)
+    declare_datum(mdl, "pv", mdl.K)
+    declare_datum(mdl, "tmin", mdl.J1, mdl.Z)
+    declare_datum(mdl, "tmax", mdl.J1, mdl.Z)
+    declare_datum(mdl, "wmin", mdl.J1, mdl.Z)  # 1 = the band has this limit at that step
+    declare_datum(mdl, "wmax", mdl.J1, mdl.Z)
 
 
 def add_states(mdl: pyo.ConcreteModel, st: Structure) -> None:
     """Node temperatures x, flows u, comfort slack s, grid power, curtailed PV and the
     initial state x[0] = x0."""
-    umin, umax = st.flow_min_kg_s, st.flow_max_kg_s
+    umin, umax = st.air_handler.flow_min_kg_s, st.air_handler.flow_max_kg_s
     mdl.x = pyo.Var(mdl.J, mdl.N, initialize=20.0)
     mdl.u = pyo.Var(mdl.K, mdl.Z, bounds=lambda _, k, z: (umin[z], umax[z]))
     mdl.s = pyo.Var(mdl.J1, mdl.Z, bounds=(0.0, None), initialize=0.0)
@@ -164,48 +158,10 @@ def add_states(mdl: pyo.ConcreteModel, st: Structure) -> None:
 
 
 def add_battery(mdl: pyo.ConcreteModel, st: Structure) -> None:
-    """The battery (if any): SOC, its power (expression ``pbat``) and dynamics."""
-    bat = st.battery
-    if bat is None:
-        return
-    dt_h = st.dt_h
-    _data(mdl, "soc0")
-    # SOC bounds on the predicted states only: the measured SOC is what it is
-    mdl.soc = pyo.Var(
-        mdl.J,
-        bounds=lambda _, j: (bat.soc_min, bat.soc_max) if j > 0 else (None, None),
-        initialize=bat.soc_min,
-    )
-    keep = 1.0 - bat.decay_per_step
-    if bat.model == "paper":
-        mdl.pb = pyo.Var(mdl.K, bounds=(-bat.discharge_max_kw, bat.charge_max_kw), initialize=0.0)
-
-        @mdl.Expression(mdl.K)
-        def pbat(b, k):
-            return b.pb[k]
-
-        @mdl.Constraint(mdl.K)
-        def soc_dynamics(b, k):
-            return (
-                b.soc[k + 1] == keep * b.soc[k] + bat.efficiency * b.pb[k] * dt_h / bat.capacity_kwh
-            )
-
-    else:
-        mdl.pch = pyo.Var(mdl.K, bounds=(0.0, bat.charge_max_kw), initialize=0.0)
-        mdl.pdis = pyo.Var(mdl.K, bounds=(0.0, bat.discharge_max_kw), initialize=0.0)
-
-        @mdl.Expression(mdl.K)
-        def pbat(b, k):
-            return b.pch[k] - b.pdis[k]
-
-        @mdl.Constraint(mdl.K)
-        def soc_dynamics(b, k):
-            stored = bat.charge_efficiency * b.pch[k] - b.pdis[k] / bat.discharge_efficiency
-            return b.soc[k + 1] == keep * b.soc[k] + stored * dt_h / bat.capacity_kwh
-
-    @mdl.Constraint()
-    def initial_soc(b):
-        return b.soc[0] == b.soc0
+    """The battery (if any): its SOC, power (expression ``pbat``) and dynamics
+    (:meth:`hvacsim.components.battery.Battery.add_to_model`)."""
+    if st.battery is not None:
+        st.battery.add_to_model(mdl, st.dt_h)
 
 
 def add_grid_comfort_and_objective(
@@ -251,8 +207,8 @@ def add_grid_comfort_and_objective(
 def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
     """The peak variable over the billed grid power and the peak already metered; returns
     the demand cost (expression)."""
-    _data(mdl, "peak0")  # peak already metered in the billing window [kW]
-    _data(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
+    declare_datum(mdl, "peak0")  # peak already metered in the billing window [kW]
+    declare_datum(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
     mdl.peak = pyo.Var(bounds=(0.0, None), initialize=0.0)
 
     @mdl.Constraint(mdl.K)
@@ -270,15 +226,16 @@ def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
     return mdl.demand_cost
 
 
-def data_values(st: Structure, data: StepData) -> dict[str, np.ndarray]:
-    """One step's measured state and forecast as the values of the model's data
-    variables (``mdl.data_names``), each shaped like its component's index."""
+def data_values(st: Structure, data: StepData, x0: np.ndarray) -> dict[str, np.ndarray]:
+    """One step's initial state ``x0`` (node temperatures [°C], from the controller's
+    estimator), measured SOC and forecast as the values of the model's data variables
+    (``mdl.data_names``), each shaped like its component's index."""
     W = st.horizon_steps
     if data.horizon_steps != W:
         raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
     lo, hi = np.asarray(data.temp_min_c, dtype=float), np.asarray(data.temp_max_c, dtype=float)
     out = {
-        "x0": np.asarray(data.x0, dtype=float),
+        "x0": np.asarray(x0, dtype=float),
         "d": np.asarray(data.disturbances, dtype=float),
         "w": np.asarray(data.disturbances, dtype=float) @ st.thermal.e.T,
         "price": np.asarray(data.price_per_kwh, dtype=float),
@@ -291,9 +248,10 @@ def data_values(st: Structure, data: StepData) -> dict[str, np.ndarray]:
         "tmax": np.nan_to_num(hi, nan=0.0),
     }
     if st.battery is not None:
-        if data.soc0 is None:
-            raise ValueError("the model has a battery but the step data no SOC")
-        out["soc0"] = np.asarray(float(data.soc0))
+        soc0 = data.measurement.soc
+        if soc0 is None:
+            raise ValueError("the model has a battery but the measurement no SOC")
+        out["soc0"] = np.asarray(float(soc0))
     if st.demand_charge_per_kw > 0:
         billed = np.ones(W) if data.demand_billed is None else np.asarray(data.demand_billed)
         if billed.shape != (W,):
@@ -303,12 +261,12 @@ def data_values(st: Structure, data: StepData) -> dict[str, np.ndarray]:
     return out
 
 
-def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData) -> None:
-    """Write one step's measured state and forecast into the model's data variables."""
-    write_values(mdl, data_values(st, data), hold=True)
+def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData, x0: np.ndarray) -> None:
+    """Write one step's initial state and forecast into the model's data variables."""
+    write_values(mdl, data_values(st, data, x0), hold=True)
 
 
-def _data(mdl: pyo.ConcreteModel, name: str, *index) -> None:
+def declare_datum(mdl: pyo.ConcreteModel, name: str, *index) -> None:
     """Declare a data item: a variable whose bounds hold it at its value."""
     mdl.add_component(name, pyo.Var(*index, bounds=(0.0, 0.0), initialize=0.0))
     mdl.data_names.append(name)
@@ -356,16 +314,18 @@ def initialize(
     mdl: pyo.ConcreteModel,
     st: Structure,
     data: StepData,
+    x0: np.ndarray,
     guess: Plan | None,
     cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> None:
     """Set the model's variables to :func:`start_values`."""
-    write_values(mdl, start_values(st, data, guess, cold_temps))
+    write_values(mdl, start_values(st, data, x0, guess, cold_temps))
 
 
 def start_values(
     st: Structure,
     data: StepData,
+    x0: np.ndarray,
     guess: Plan | None,
     cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> dict[str, np.ndarray]:
@@ -376,34 +336,32 @@ def start_values(
     their range above the minimum (the cubic fan power has zero slope at u = 0)
     and the battery idle. Each value is put inside its variable's bounds.
     """
-    W, m = st.horizon_steps, len(st.supply_air_temp_c)
+    W, m = st.horizon_steps, st.n_zones
+    ahu = st.air_handler
+    soc0 = data.measurement.soc
     if guess is not None:
-        temps = np.vstack([data.x0, guess.temps_c[1:]])
+        temps = np.vstack([x0, guess.temps_c[1:]])
         flows, soc, pb = guess.flow_kg_s, guess.soc, guess.battery_power_kw
         slack, grid, curt = guess.slack_k, guess.grid_power_kw, guess.pv_curtailed_kw
     else:
-        flows = np.tile(st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s), (W, 1))
-        temps = np.tile(data.x0, (W + 1, 1)) if cold_temps is None else cold_temps(flows)
-        soc = np.full(W + 1, data.soc0 if data.soc0 is not None else np.nan)
+        flows = np.tile(ahu.flow_min_kg_s + 0.1 * (ahu.flow_max_kg_s - ahu.flow_min_kg_s), (W, 1))
+        temps = np.tile(x0, (W + 1, 1)) if cold_temps is None else cold_temps(flows)
+        soc = np.full(W + 1, soc0 if soc0 is not None else np.nan)
         pb = np.zeros(W)
         slack = np.zeros((W + 1, m))
         grid = None
         curt = np.zeros(W)
     out = {
         "x": np.array(temps, dtype=float),
-        "u": np.clip(flows, st.flow_min_kg_s, st.flow_max_kg_s),
+        "u": np.clip(flows, ahu.flow_min_kg_s, ahu.flow_max_kg_s),
         "pcurt": np.maximum(0.0, curt),
         "s": np.maximum(0.0, slack[1:]),
     }
     if st.battery is not None:
         bat = st.battery
         # the measured SOC first (the constraint holds it there)
-        out["soc"] = np.concatenate([[data.soc0], np.clip(soc[1:], bat.soc_min, bat.soc_max)])
-        if bat.model == "paper":
-            out["pb"] = np.clip(pb, -bat.discharge_max_kw, bat.charge_max_kw)
-        else:
-            out["pch"] = np.clip(np.maximum(pb, 0.0), 0.0, bat.charge_max_kw)
-            out["pdis"] = np.clip(np.maximum(-pb, 0.0), 0.0, bat.discharge_max_kw)
+        out["soc"] = np.concatenate([[soc0], np.clip(soc[1:], bat.soc_min, bat.soc_max)])
+        out.update(bat.start_values(np.asarray(pb, dtype=float)))
     if grid is None:
         fan, chiller = hvac_powers(st, out["u"], out["x"], data.disturbances)
         grid = net_power_kw(st, data, out, fan + chiller)
@@ -431,9 +389,7 @@ def battery_power_kw(st: Structure, values: dict) -> np.ndarray:
     """Net battery power of a point (> 0 charging) [kW]; zeros without a battery."""
     if st.battery is None:
         return np.zeros(st.horizon_steps)
-    if st.battery.model == "paper":
-        return np.asarray(values["pb"], dtype=float)
-    return np.asarray(values["pch"], dtype=float) - np.asarray(values["pdis"], dtype=float)
+    return st.battery.net_power_kw(values)
 
 
 def hvac_powers(
@@ -444,17 +400,10 @@ def hvac_powers(
     ((W+1) × nodes; step k uses row k) and disturbances (W × 3)."""
     flows = np.asarray(flows, dtype=float)
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
-    fan = hvac.fan_power_kw(flows, st.fan_rated_power_w, st.fan_rated_flow_kg_s).sum(axis=1)
-    chiller = hvac.chiller_power_kw(
-        flows,
-        rooms,
-        np.asarray(disturbances)[:, T_OUT, None],
-        st.supply_air_temp_c,
-        st.cp_air_j_per_kg_k,
-        st.cop,
-        st.return_ratio,
-    )
-    return fan, chiller
+    ahu = st.air_handler
+    fan = ahu.fan_power_kw(flows)
+    chiller = ahu.chiller_power_kw(flows, rooms, np.asarray(disturbances)[:, T_OUT])
+    return np.asarray(fan, dtype=float), np.asarray(chiller, dtype=float)
 
 
 def nl_plan_powers(st: Structure, values: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -474,7 +423,7 @@ def plan_from_values(
 ) -> Plan:
     """The plan of a solution given as arrays by variable (and data); ``powers`` gives
     the model's fan, chiller and HVAC power of each step."""
-    W, m = st.horizon_steps, len(st.supply_air_temp_c)
+    W, m = st.horizon_steps, st.n_zones
     fan, chiller, hvac = powers(st, values)
     if st.battery is not None:
         soc = np.array(values["soc"], dtype=float)

@@ -124,19 +124,13 @@ def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
     )
 
 
-def step_state(
-    model: DiscreteModel,
-    x: np.ndarray,
-    flow_kg_s: np.ndarray,
-    supply_air_temp_c: np.ndarray,
-    d: np.ndarray,
-) -> np.ndarray:
-    """One step x⁺ = A x + B (u∘(T_s − C x)) + E d.
+def step_state(model: DiscreteModel, x: np.ndarray, v: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """One step x⁺ = A x + B v + E d.
 
-    x: node temperatures [°C]; flow_kg_s: u per zone [kg/s]; supply_air_temp_c: T_s
-    per zone [°C]; d: [outdoor temperature °C, irradiance W/m², internal gains W].
+    x: node temperatures [°C]; v: the room input of each zone, u∘(T_s − y) for the supply
+    air (:meth:`hvacsim.components.air_handler.AirHandler.room_input`) [kg/s·K];
+    d: [outdoor temperature °C, irradiance W/m², internal gains W].
     """
-    v = flow_kg_s * (supply_air_temp_c - model.c @ x)
     return model.a @ x + model.b @ v + model.e @ d
 
 

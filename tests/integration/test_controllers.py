@@ -29,6 +29,11 @@ RULES = [
 ]
 
 
+def step_with_flow(th, x, u, ts, d):
+    """One RC step with supply air: v = u∘(T_s − C x) (written here, apart from the code)."""
+    return rc_network.step_state(th, x, u * (ts - th.c @ x), d)
+
+
 def _loop(scenarios_dir, overrides, solver=None):
     sc = load_scenario(scenarios_dir / "smoke.yaml", overrides)
     loop = ClosedLoop(sc, solver=solver)
@@ -110,7 +115,7 @@ def test_thermostat_pi_law_and_hvac_off_when_unoccupied(scenarios_dir):
             integral = 0.0
             expected.append(0.0)
             continue
-        e = r.state.temps_c[-1] - sp
+        e = r.measurement.node_temps_c[-1] - sp
         raw = zone.flow_min_kg_s + kp * (e + integral / ti)
         u = min(max(raw, zone.flow_min_kg_s), zone.flow_max_kg_s)
         if not ((e > 0 and u < raw) or (e < 0 and u > raw)):
@@ -128,7 +133,7 @@ def test_thermostat_proportional_only(scenarios_dir):
     occupied = loop.profiles.occupied[: sc.time.n_steps]
     kp = sc.controller.thermostat.proportional_gain_kg_s_per_k
     for r, occ in zip(recs, occupied, strict=True):
-        y = r.state.temps_c[-1]
+        y = r.measurement.node_temps_c[-1]
         want = float(np.clip(kp * (y - 23.5), 0.0, 1.0)) if occ else 0.0
         assert r.decision.control.flow_kg_s[0] == pytest.approx(want, abs=1e-12)
 
@@ -138,7 +143,7 @@ def test_thermostat_respects_the_hvac_power_limit(scenarios_dir):
     limited = 0
     for r in recs:
         u = r.decision.control.flow_kg_s[0]
-        p = _hvac_kw(sc, u, r.state.temps_c[-1], r.forecast.outdoor_temp_c)
+        p = _hvac_kw(sc, u, r.measurement.node_temps_c[-1], r.forecast.outdoor_temp_c)
         assert p <= 0.8 + 1e-9
         limited += p > 0.8 - 1e-9
     assert limited >= 2  # the limit was active
@@ -172,7 +177,7 @@ def test_thermostat_battery_rule(scenarios_dir, extra, limits):
     cheap, dear = 0.10, 0.22
     seen = set()
     for r in recs:
-        soc, price = r.state.soc, r.price_per_kwh
+        soc, price = r.measurement.soc, r.price_per_kwh
         pb = r.decision.control.battery_power_kw
         kept = (1 - bat.decay_per_step) * soc
         if price == cheap:
@@ -183,7 +188,7 @@ def test_thermostat_battery_rule(scenarios_dir, extra, limits):
             to_empty = (kept - bat.soc_min) * bat.capacity_kwh / (bat.efficiency * dt_h)
             f = r.forecast
             demand = _hvac_kw(
-                sc, r.decision.control.flow_kg_s[0], r.state.temps_c[-1], f.outdoor_temp_c
+                sc, r.decision.control.flow_kg_s[0], r.measurement.node_temps_c[-1], f.outdoor_temp_c
             )
             demand += f.load_kw - f.pv_kw
             options = {
@@ -202,7 +207,7 @@ def test_thermostat_battery_rule(scenarios_dir, extra, limits):
         assert pb <= 1e-12 or price == cheap
         assert pb >= -1e-12 or price == dear
     assert limits <= seen, seen
-    socs = [r.state.soc for r in recs] + [loop.state.soc]
+    socs = [r.measurement.soc for r in recs] + [loop.measurement.soc]
     assert min(socs) >= bat.soc_min * (1 - bat.decay_per_step) ** len(recs) - 1e-12
     assert max(socs) <= bat.soc_max + 1e-12
     assert any(r.decision.control.battery_power_kw > 0 for r in recs)
@@ -239,22 +244,22 @@ def test_linearisation_is_the_tangent_of_the_nonlinear_model(scenarios_dir):
     d = np.array([31.0, 500.0, 300.0])
     u0 = point.flow_kg_s
     # exact at the operating point
-    nonlinear = rc_network.step_state(th, x, u0, st.supply_air_temp_c, d)
+    nonlinear = step_with_flow(th, x, u0, st.air_handler.supply_air_temp_c, d)
     np.testing.assert_allclose(lm.predict(x, u0, d), nonlinear, atol=1e-12)
     # and its derivatives are the Jacobian (central differences; the model is bilinear,
     # so these are exact up to rounding)
     h = 1e-4
     du = (
-        rc_network.step_state(th, x, u0 + h, st.supply_air_temp_c, d)
-        - rc_network.step_state(th, x, u0 - h, st.supply_air_temp_c, d)
+        step_with_flow(th, x, u0 + h, st.air_handler.supply_air_temp_c, d)
+        - step_with_flow(th, x, u0 - h, st.air_handler.supply_air_temp_c, d)
     ) / (2 * h)
     np.testing.assert_allclose(lm.b[:, 0], du, atol=1e-9)
     for i in range(len(x)):
         e = np.zeros_like(x)
         e[i] = h
         dx = (
-            rc_network.step_state(th, x + e, u0, st.supply_air_temp_c, d)
-            - rc_network.step_state(th, x - e, u0, st.supply_air_temp_c, d)
+            step_with_flow(th, x + e, u0, st.air_handler.supply_air_temp_c, d)
+            - step_with_flow(th, x - e, u0, st.air_handler.supply_air_temp_c, d)
         ) / (2 * h)
         np.testing.assert_allclose(lm.a[:, i], dx, atol=1e-9)
     # powers: equal at the point, tangent slope in u
@@ -309,7 +314,7 @@ def test_linear_mpc_plan_is_exactly_the_linear_model(scenarios_dir):
     balance = plan.hvac_power_kw + data.load_kw + plan.battery_power_kw - data.pv_kw
     np.testing.assert_allclose(plan.grid_power_kw, balance + plan.pv_curtailed_kw, atol=1e-6)
     # the prediction differs from the nonlinear plant by exactly −B (u − u0)(y − y0)
-    nonlinear = rc_network.step_state(th, x[0], u[:1], np.array([ts]), d[0])
+    nonlinear = step_with_flow(th, x[0], u[:1], np.array([ts]), d[0])
     gap = nonlinear - x[1]
     np.testing.assert_allclose(gap, -th.b[:, 0] * (u[0] - u0) * (y[0] - y0), atol=1e-6)
     assert np.abs(gap).max() > 1e-3
@@ -393,4 +398,4 @@ def test_a_resumed_loop_continues_exactly(scenarios_dir, sets):
     for a, b in zip(reference[4:], rest, strict=True):
         np.testing.assert_array_equal(a.decision.control.flow_kg_s, b.decision.control.flow_kg_s)
         assert a.decision.control.battery_power_kw == b.decision.control.battery_power_kw
-        np.testing.assert_array_equal(a.state.temps_c, b.state.temps_c)
+        np.testing.assert_array_equal(a.measurement.node_temps_c, b.measurement.node_temps_c)

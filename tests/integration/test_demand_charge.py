@@ -30,7 +30,7 @@ def first_solve(overrides=(), data_change=None):
     data = loop.forecast()
     if data_change is not None:
         data = replace(data, **data_change)
-    decision = loop.controller.step(loop.state, data)
+    decision = loop.controller.step(data)
     assert decision.status == "optimal", decision.status
     return loop, data, decision.plan
 

@@ -7,8 +7,6 @@ import numpy as np
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from hvacsim.physics import battery as battery_model
-from hvacsim.physics import hvac
 from hvacsim.random_scenarios import random_scenario_data
 from hvacsim.runner import trace_row
 from hvacsim.scenario import validate_data
@@ -51,7 +49,7 @@ def test_invariants_hold_on_random_scenarios(data):
         rec = loop.advance()
         records.append(rec)
         rows.append(trace_row(rec, loop))
-    final = loop.state
+    final = loop.measurement
     for i, (rec, row) in enumerate(zip(records, rows, strict=True)):
         # every row complete, no NaN except where there is nothing (no battery, no band)
         for key, value in row.items():
@@ -67,52 +65,33 @@ def test_invariants_hold_on_random_scenarios(data):
         for z, zone in enumerate(zones):
             assert zone.flow_min_kg_s - 1e-8 <= u[z] <= zone.flow_max_kg_s + 1e-8
         # metered powers from the recorded flows and the true outdoor temperature
-        fan = hvac.fan_power_kw(
-            u, [z.fan_rated_power_w for z in zones], [z.fan_rated_flow_kg_s for z in zones]
-        ).sum()
-        assert abs(m.fan_power_kw - fan) < 1e-9
-        rooms = rec.state.temps_c[model.zone_index]
-        chiller = hvac.chiller_power_kw(
-            u,
-            rooms,
-            rec.truth.outdoor_temp_c,
-            ts,
-            sc.building.cp_air_j_per_kg_k,
-            sc.building.cop,
-            sc.building.return_ratio,
+        # (written out here, apart from hvacsim's air-handler component)
+        fan = sum(
+            z.fan_rated_power_w * (u[i] / z.fan_rated_flow_kg_s) ** 3 / 1000.0
+            for i, z in enumerate(zones)
         )
+        assert abs(m.fan_power_kw - fan) < 1e-9
+        rooms = rec.measurement.node_temps_c[model.zone_index]
+        b = sc.building
+        mixed = b.return_ratio * rooms + (1.0 - b.return_ratio) * rec.truth.outdoor_temp_c
+        chiller = b.cp_air_j_per_kg_k * float(np.sum(u * (mixed - ts))) / b.cop / 1000.0
         assert abs(m.chiller_power_kw - chiller) < 1e-9
         # the plant's next state from the recorded control and the true disturbance
-        nxt = records[i + 1].state if i + 1 < len(records) else final
+        nxt = records[i + 1].measurement if i + 1 < len(records) else final
         v = u * (ts - rooms)
         d = np.array([rec.truth.outdoor_temp_c, rec.truth.solar_w_m2, rec.truth.internal_gain_w])
-        expected = model.a @ rec.state.temps_c + model.b @ v + model.e @ d
-        np.testing.assert_allclose(nxt.temps_c, expected, atol=1e-9)
+        expected = model.a @ rec.measurement.node_temps_c + model.b @ v + model.e @ d
+        np.testing.assert_allclose(nxt.node_temps_c, expected, atol=1e-9)
         bat = sc.battery
         if bat is None:
-            assert rec.state.soc is None and m.battery_power_kw == 0.0
+            assert rec.measurement.soc is None and m.battery_power_kw == 0.0
             continue
-        if bat.model == "paper":
-            soc = battery_model.soc_next_paper(
-                rec.state.soc,
-                m.battery_power_kw,
-                dt_h,
-                bat.capacity_kwh,
-                bat.efficiency,
-                bat.decay_per_step,
-            )
-        else:
-            ch, dis = battery_model.split_net_power(m.battery_power_kw)
-            soc = battery_model.soc_next_split(
-                rec.state.soc,
-                ch,
-                dis,
-                dt_h,
-                bat.capacity_kwh,
-                bat.charge_efficiency,
-                bat.discharge_efficiency,
-                bat.decay_per_step,
-            )
+        p_b = m.battery_power_kw
+        if bat.model == "paper":  # ρ on charge and discharge alike
+            stored_kw = bat.efficiency * p_b
+        else:  # η_c on charge, 1/η_d on discharge
+            stored_kw = bat.charge_efficiency * max(p_b, 0) - max(-p_b, 0) / bat.discharge_efficiency
+        soc = (1 - bat.decay_per_step) * rec.measurement.soc + stored_kw * dt_h / bat.capacity_kwh
         assert abs(nxt.soc - soc) < 1e-12
         if not rec.decision.failed:
             assert -bat.discharge_max_kw - 1e-7 <= m.battery_power_kw <= bat.charge_max_kw + 1e-7

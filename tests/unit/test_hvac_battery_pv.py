@@ -1,4 +1,7 @@
-"""Fan and chiller power, battery state of charge and PV power, checked by hand."""
+"""Fan and chiller power, battery state of charge and PV power, checked by hand.
+
+The components (:class:`AirHandler`, :class:`PaperBattery`, :class:`SplitBattery`) are
+called through the small functions below, one zone or one battery at a time."""
 
 from __future__ import annotations
 
@@ -6,9 +9,66 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from hvacsim.physics.battery import soc_next_paper, soc_next_split, split_net_power
-from hvacsim.physics.hvac import chiller_power_kw, fan_power_kw
+from hvacsim.components.air_handler import AirHandler
+from hvacsim.components.battery import PaperBattery, SplitBattery, split_net_power
 from hvacsim.physics.pv import pv_power_kw
+
+
+def air_handler(ts, rated_w, rated_flow, cp=1005.0, cop=3.5, dp=0.0) -> AirHandler:
+    m = len(np.atleast_1d(ts))
+    return AirHandler(
+        supply_air_temp_c=np.broadcast_to(np.asarray(ts, float), (m,)).copy(),
+        flow_min_kg_s=np.zeros(m),
+        flow_max_kg_s=np.full(m, 10.0),
+        fan_rated_power_w=np.broadcast_to(np.asarray(rated_w, float), (m,)).copy(),
+        fan_rated_flow_kg_s=np.broadcast_to(np.asarray(rated_flow, float), (m,)).copy(),
+        cp_air_j_per_kg_k=cp,
+        cop=cop,
+        return_ratio=dp,
+        power_max_kw=100.0,
+    )
+
+
+def fan_power_kw(flow, rated_w, rated_flow) -> np.ndarray:
+    """Each zone's fan power [kW], one single-zone air handler per zone."""
+    return np.array(
+        [
+            air_handler([13.0], [rated_w[z]], [rated_flow[z]]).fan_power_kw(flow[z : z + 1])
+            for z in range(len(flow))
+        ]
+    )
+
+
+def chiller_power_kw(flow, room, t_out, ts, cp, cop, dp):
+    return air_handler(ts, np.zeros(len(ts)), np.ones(len(ts)), cp, cop, dp).chiller_power_kw(
+        flow, room, t_out
+    )
+
+
+def soc_next_paper(soc, power_kw, dt_h, capacity_kwh, efficiency, decay) -> float:
+    bat = PaperBattery(
+        capacity_kwh=capacity_kwh,
+        soc_initial=0.5,
+        charge_max_kw=10.0,
+        discharge_max_kw=10.0,
+        efficiency=efficiency,
+        decay_per_step=decay,
+    )
+    return bat.soc_next(soc, power_kw, dt_h)
+
+
+def soc_next_split(soc, charge_kw, discharge_kw, dt_h, capacity_kwh, eta_c, eta_d, decay) -> float:
+    bat = SplitBattery(
+        model="split",
+        capacity_kwh=capacity_kwh,
+        soc_initial=0.5,
+        charge_max_kw=10.0,
+        discharge_max_kw=10.0,
+        charge_efficiency=eta_c,
+        discharge_efficiency=eta_d,
+        decay_per_step=decay,
+    )
+    return bat.soc_after(soc, bat.stored_kw(charge_kw, discharge_kw), dt_h)
 
 
 # ------------------------------------------------------------------------- fans
@@ -65,7 +125,7 @@ def test_chiller_of_several_steps_is_one_power_per_step():
     """Steps × zones in, one power per step out, each the hand value of its step."""
     flows = np.array([FLOW, np.zeros(2), 2.0 * FLOW])
     rooms = np.array([ROOM, ROOM, ROOM + 1.0])
-    t_out = np.array([[30.0], [25.0], [32.0]])
+    t_out = np.array([30.0, 25.0, 32.0])
     got = chiller_power_kw(flows, rooms, t_out, TS, CP, COP, 0.3)
     assert got.shape == (3,)
     assert got[0] == pytest.approx(5.3064, rel=1e-12)  # test_chiller_with_return_air

@@ -19,8 +19,8 @@ def problem(scenarios_dir):
     loop = ClosedLoop(sc)
     st, data = loop.structure, loop.forecast()
     mdl = mpc_model.build_model(st)
-    mpc_model.load_data(mdl, st, data)
-    mpc_model.initialize(mdl, st, data, None)
+    mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
+    mpc_model.initialize(mdl, st, data, data.measurement.node_temps_c, None)
     return st, data, mdl
 
 
@@ -44,7 +44,7 @@ def test_jacobian_matches_finite_differences(problem):
 
 def test_data_enter_as_bound_fixed_variables(problem):
     st, data, mdl = problem
-    assert mdl.x0[0].lb == mdl.x0[0].ub == pytest.approx(data.x0[0], abs=0)
+    assert mdl.x0[0].lb == mdl.x0[0].ub == pytest.approx(data.measurement.node_temps_c[0], abs=0)
     assert mdl.price[2].value == pytest.approx(data.price_per_kwh[2], abs=0)
     lo = data.temp_min_c[0, 0]
     assert mdl.wmin[1, 0].value == (0.0 if np.isnan(lo) else 1.0)
@@ -60,8 +60,8 @@ def test_reused_nlp_sees_new_data(problem, scenarios_dir):
     changed = type(data)(**{**data.__dict__, "price_per_kwh": hot})
     results = []
     for solver in (reuse, fresh):
-        mpc_model.load_data(mdl, st, changed)
-        mpc_model.initialize(mdl, st, changed, None)
+        mpc_model.load_data(mdl, st, changed, changed.measurement.node_temps_c)
+        mpc_model.initialize(mdl, st, changed, changed.measurement.node_temps_c, None)
         res = solver.solve(mdl)
         assert res.status == "optimal"
         results.append(res.objective)
@@ -70,8 +70,8 @@ def test_reused_nlp_sees_new_data(problem, scenarios_dir):
 
 def _solved(st, data, mdl):
     """Solve ``mdl`` from the Pyomo model's values (the solution is loaded into it)."""
-    mpc_model.load_data(mdl, st, data)
-    mpc_model.initialize(mdl, st, data, None)
+    mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
+    mpc_model.initialize(mdl, st, data, data.measurement.node_temps_c, None)
     res = IpoptSolver(reuse_nlp=False).solve(mdl)
     assert res.status == "optimal"
     return res
@@ -109,12 +109,12 @@ def test_linear_plan_powers_match_the_linear_models_expressions(problem):
     from hvacsim.mpc import linear_model as lin
 
     st, data, _ = problem
-    m = len(st.supply_air_temp_c)
-    point = lin.OperatingPoint(0.5 * (st.flow_min_kg_s + st.flow_max_kg_s), np.full(m, 23.0), 30.0)
+    m = len(st.air_handler.supply_air_temp_c)
+    point = lin.OperatingPoint(0.5 * (st.air_handler.flow_min_kg_s + st.air_handler.flow_max_kg_s), np.full(m, 23.0), 30.0)
     lm = lin.linearise(st, point)
     mdl = lin.build_model(st, lm)
-    mpc_model.load_data(mdl, st, data)
-    lin.initialize(mdl, st, lm, data, None)
+    mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
+    lin.initialize(mdl, st, lm, data, data.measurement.node_temps_c, None)
     res = IpoptSolver(reuse_nlp=False).solve(mdl)
     assert res.status == "optimal"
     plan = mpc_model.plan_from_values(
@@ -135,8 +135,8 @@ def test_start_values_respect_bounds_and_balance_the_grid(problem):
 
     st, data, _ = problem
     mdl = mpc_model.build_model(st)
-    mpc_model.load_data(mdl, st, data)
-    mpc_model.initialize(mdl, st, data, None)
+    mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
+    mpc_model.initialize(mdl, st, data, data.measurement.node_temps_c, None)
     for v in mdl.component_data_objects(pyo.Var):
         if v.lb is not None:
             assert v.value >= v.lb - 1e-12, v.name
@@ -154,8 +154,8 @@ def test_array_path_equals_the_pyomo_path(problem):
     st, data, _ = problem
     arrays = IpoptSolver(reuse_nlp=True).solve(
         mpc_model.build_model(st),
-        mpc_model.data_values(st, data),
-        mpc_model.start_values(st, data, None),
+        mpc_model.data_values(st, data, data.measurement.node_temps_c),
+        mpc_model.start_values(st, data, data.measurement.node_temps_c, None),
     )
     mdl = mpc_model.build_model(st)
     pyomo = _solved(st, data, mdl)

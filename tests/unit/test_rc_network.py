@@ -163,7 +163,7 @@ def test_steady_state_without_flow_is_outdoor_temperature(t_out):
     x_ss = np.linalg.solve(np.eye(n) - d.a, d.e @ dist)
     assert_allclose(x_ss, np.full(n, t_out), rtol=0, atol=1e-8)
     # and stepping from the steady state stays there
-    x1 = step_state(d, np.full(n, t_out), np.zeros(1), np.array([13.0]), dist)
+    x1 = step_state(d, np.full(n, t_out), np.zeros(1), dist)  # no flow: v = 0
     assert_allclose(x1, np.full(n, t_out), rtol=0, atol=1e-10)
 
 
@@ -193,7 +193,7 @@ def test_step_state_equals_hand_formula():
     room = d.node_names.index("room")
     v = u * (ts - x[room])  # C x picks the room temperature
     expected = d.a @ x + d.b @ v + d.e @ dist
-    assert_allclose(step_state(d, x, u, ts, dist), expected, rtol=1e-13, atol=1e-12)
+    assert_allclose(step_state(d, x, v, dist), expected, rtol=1e-13, atol=1e-12)
 
 
 def test_step_state_one_node_closed_form():
@@ -202,7 +202,8 @@ def test_step_state_one_node_closed_form():
     rc = R1 * C1
     decay = math.exp(-TAU / rc)
     expected = decay * x0 + CP * R1 * (1 - decay) * u * (ts - x0) + (1 - decay) * t_out
-    got = step_state(d, np.array([x0]), np.array([u]), np.array([ts]), np.array([t_out, 0, 0]))
+    v = np.array([u * (ts - x0)])
+    got = step_state(d, np.array([x0]), v, np.array([t_out, 0, 0]))
     assert got[0] == pytest.approx(expected, rel=1e-12)
 
 
@@ -281,8 +282,8 @@ def test_pruned_prediction_error_is_negligible():
         u = rng.uniform(0.0, 0.5, m)
         d = np.array([rng.uniform(10, 40), rng.uniform(0, 1000), rng.uniform(0, 2000)])
         ts = np.full(m, 13.0)
-        exact, approx = step_state(model, x, u, ts, d), step_state(small, x, u, ts, d)
         v = u * (ts - model.c @ x)
+        exact, approx = step_state(model, x, v, d), step_state(small, x, v, d)
         bound = (
             np.abs(model.a - small.a) @ np.abs(x)
             + np.abs(model.b - small.b) @ np.abs(v)

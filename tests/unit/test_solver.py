@@ -38,8 +38,8 @@ def nlp(request, scenarios_dir):
     loop = ClosedLoop(sc)
     st, data = loop.structure, loop.forecast()
     mdl = mpc_model.build_model(st)
-    mpc_model.load_data(mdl, st, data)
-    mpc_model.initialize(mdl, st, data, None)
+    mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
+    mpc_model.initialize(mdl, st, data, data.measurement.node_temps_c, None)
     return PyomoNLP(mdl, nl_file_options=NL_OPTIONS)
 
 

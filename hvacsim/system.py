@@ -1,0 +1,278 @@
+"""The types that flow between the plant, the estimator and the controller.
+
+They belong to none of them: the plant (:mod:`hvacsim.plants`), the controllers
+(:mod:`hvacsim.controllers`) and the MPC models (:mod:`hvacsim.mpc`) all import them from
+here. One closed-loop step reads::
+
+    data = loop.forecast()                 # StepData: measurement + forecast of the window
+    decision = controller.step(data)       # Decision: the Control of the step (+ its plan)
+    measurement = plant.step(decision.control, truth)   # Measurement: meter + sensors
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from hvacsim.components.air_handler import AirHandler
+from hvacsim.components.battery import Battery
+from hvacsim.physics.rc_network import DiscreteModel
+
+__all__ = [
+    "PLAN_FIELDS",
+    "Control",
+    "Decision",
+    "Disturbance",
+    "Measurement",
+    "Meter",
+    "Plan",
+    "StepData",
+    "Structure",
+]
+
+
+@dataclass(frozen=True)
+class Structure:
+    """What stays fixed over a run: the building model, its equipment, the window length.
+
+    Parameters
+    ----------
+    thermal
+        The discretised RC network (the model a controller predicts with).
+    horizon_steps
+        W, steps in the prediction window.
+    air_handler
+        The zones' air handlers and chiller.
+    battery
+        The battery, or None.
+    comfort_penalty_per_kh
+        Price of comfort-band violation [currency per K·h].
+    demand_charge_per_kw
+        Demand charge on the billing window's peak grid power [currency/kW]; 0: none.
+    """
+
+    thermal: DiscreteModel
+    horizon_steps: int
+    air_handler: AirHandler
+    battery: Battery | None
+    comfort_penalty_per_kh: float
+    demand_charge_per_kw: float = 0.0
+
+    @property
+    def dt_h(self) -> float:
+        """Step τ [h]."""
+        return self.thermal.dt_s / 3600.0
+
+    @property
+    def n_zones(self) -> int:
+        """Number of zones."""
+        return len(self.thermal.zone_names)
+
+    def with_horizon(self, horizon_steps: int) -> Structure:
+        """The same structure with a window of ``horizon_steps`` steps."""
+        return replace(self, horizon_steps=horizon_steps)
+
+
+@dataclass(frozen=True)
+class Control:
+    """What a controller applies over one step.
+
+    Parameters
+    ----------
+    flow_kg_s
+        Supply-air flow of each zone [kg/s].
+    battery_power_kw
+        Net battery power, > 0 charging [kW].
+    """
+
+    flow_kg_s: np.ndarray
+    battery_power_kw: float
+
+
+@dataclass(frozen=True)
+class Disturbance:
+    """The uncontrolled inputs of one step (true or forecast).
+
+    Parameters
+    ----------
+    outdoor_temp_c
+        Outdoor air temperature [°C].
+    solar_w_m2
+        Global horizontal irradiance [W/m²].
+    internal_gain_w
+        Internal heat gains [W].
+    load_kw
+        Inflexible electric load [kW].
+    pv_kw
+        PV power available [kW].
+    """
+
+    outdoor_temp_c: float
+    solar_w_m2: float
+    internal_gain_w: float
+    load_kw: float
+    pv_kw: float
+
+    def thermal(self) -> np.ndarray:
+        """d = [T_out °C, I_sol W/m², Q_int W], the RC network's disturbance vector."""
+        return np.array([self.outdoor_temp_c, self.solar_w_m2, self.internal_gain_w])
+
+
+@dataclass(frozen=True)
+class Meter:
+    """What the meters saw over one step, each the step's mean power [kW]."""
+
+    fan_power_kw: float
+    chiller_power_kw: float
+    hvac_power_kw: float
+    load_kw: float
+    pv_kw: float
+    battery_power_kw: float
+    grid_power_kw: float
+    pv_curtailed_kw: float
+
+
+@dataclass(frozen=True)
+class Measurement:
+    """What the plant reports at the start of a step.
+
+    Parameters
+    ----------
+    room_temps_c
+        Room air temperature of each zone [°C].
+    soc
+        Battery state of charge [-]; None without a battery.
+    node_temps_c
+        Every node's temperature [°C], when the plant can report its full state (a
+        simulated RC network); None otherwise (a real building, EnergyPlus).
+    meter
+        The meters over the step that just ended; None before the first step.
+    """
+
+    room_temps_c: np.ndarray
+    soc: float | None
+    node_temps_c: np.ndarray | None = None
+    meter: Meter | None = None
+
+
+@dataclass(frozen=True)
+class StepData:
+    """Everything a controller is given at a step: the measurement and the forecast of
+    the window.
+
+    Row k of the W-long arrays is step t+k. Row k of ``temp_min_c``/``temp_max_c`` is the
+    band on the predicted room temperature at step t+k+1 (NaN = no limit).
+
+    Parameters
+    ----------
+    measurement
+        What the plant reported at the start of step t.
+    disturbances
+        W × 3: outdoor_temp_c [°C], solar_w_m2 [W/m²], internal_gain_w [W].
+    price_per_kwh
+        Energy price of each step [currency/kWh].
+    load_kw, pv_kw
+        Inflexible load and available PV power of each step [kW].
+    temp_min_c, temp_max_c
+        W × zones comfort band the controller plans for [°C].
+    occupied
+        1 where step t+k is occupied (the occupied fraction, 0 … 1).
+    peak_so_far_kw
+        With a demand charge: the highest grid power already metered in the current
+        billing window [kW].
+    demand_billed
+        1 where step t+k is billed in that window (None: every step is).
+    """
+
+    measurement: Measurement
+    disturbances: np.ndarray
+    price_per_kwh: np.ndarray
+    load_kw: np.ndarray
+    pv_kw: np.ndarray
+    temp_min_c: np.ndarray
+    temp_max_c: np.ndarray
+    occupied: np.ndarray
+    peak_so_far_kw: float = 0.0
+    demand_billed: np.ndarray | None = None
+
+    @property
+    def horizon_steps(self) -> int:
+        """W, the window's length in steps."""
+        return len(self.price_per_kwh)
+
+
+@dataclass
+class Plan:
+    """An open-loop plan: states at steps 0…W, controls and powers at steps 0…W−1."""
+
+    temps_c: np.ndarray  # (W+1) × nodes
+    soc: np.ndarray  # W+1 (NaN without battery)
+    flow_kg_s: np.ndarray  # W × zones
+    battery_power_kw: np.ndarray  # W (net, > 0 charging)
+    fan_power_kw: np.ndarray  # W
+    chiller_power_kw: np.ndarray  # W
+    hvac_power_kw: np.ndarray  # W
+    grid_power_kw: np.ndarray  # W
+    pv_curtailed_kw: np.ndarray  # W
+    slack_k: np.ndarray  # (W+1) × zones (row 0 is zero: the measured state is fixed)
+    objective: float
+
+    def shifted(self, by: int = 1) -> Plan:
+        """The plan shifted forward by ``by`` steps, the tail held at its last values."""
+
+        def sh(a: np.ndarray) -> np.ndarray:
+            return np.concatenate([a[by:], np.repeat(a[-1:], by, axis=0)], axis=0)
+
+        return Plan(*(sh(getattr(self, f)) for f in PLAN_FIELDS), objective=float("nan"))
+
+    def trimmed(self, horizon: int) -> Plan:
+        """The plan's first ``horizon`` steps (a shrinking window)."""
+        w = len(self.battery_power_kw)
+        if w == horizon:
+            return self
+        if w < horizon:
+            raise ValueError("a plan cannot be lengthened")
+        states = {"temps_c", "soc", "slack_k"}
+        return Plan(
+            *(getattr(self, f)[: horizon + (f in states)] for f in PLAN_FIELDS),
+            objective=self.objective,
+        )
+
+    def first_control(self) -> Control:
+        """The control of the plan's first step."""
+        return Control(self.flow_kg_s[0].copy(), float(self.battery_power_kw[0]))
+
+
+PLAN_FIELDS = (
+    "temps_c",
+    "soc",
+    "flow_kg_s",
+    "battery_power_kw",
+    "fan_power_kw",
+    "chiller_power_kw",
+    "hvac_power_kw",
+    "grid_power_kw",
+    "pv_curtailed_kw",
+    "slack_k",
+)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What a controller returns for a step: the control, and how it was found."""
+
+    control: Control
+    plan: Plan | None  # the solve's plan (None when it fell back, or no plan is made)
+    status: str  # 'optimal', 'acceptable', 'rule', 'fallback-shifted-plan: …', …
+    iterations: int | None
+    objective: float
+    solve_time_s: float  # wall time of the whole controller step [s]
+    solver_time_s: float  # wall time of the solver call alone [s]
+    ipopt_time_s: float | None = None  # of which inside Ipopt, without model callbacks [s]
+    retried_cold: bool = False  # the warm-started solve failed and was solved again cold
+
+    @property
+    def failed(self) -> bool:
+        """The step fell back (no usable solve)."""
+        return self.status.startswith("fallback")
