@@ -48,11 +48,12 @@ def main(argv=None) -> int:
     data = loop.forecast()
     peer = CasadiEMPC(loop.structure, warm="none")
     nlp_fn = peer.solver
-    p = peer._params(data)
+    temps0 = peer.estimator.estimate(data)  # the measured node temperatures
+    p = peer._params(data, temps0)
     W, nb = peer.W, peer.nb
     lbx, ubx = np.tile(peer.lbx_blk, W), np.tile(peer.ubx_blk, W)
     ubx[peer.i_curt :: nb] = data.pv_kw
-    x0 = peer._cold(data)
+    x0 = peer._cold(data, temps0)
     opts = {"tol": 1e-8}
 
     # 1. CasADi's Ipopt

@@ -1,10 +1,10 @@
 """hvacsim's NL-EMPC problem written in do-mpc and in plain CasADi, as closed-loop controllers.
 
-Both peers are objects with ``step(state, data) -> Decision`` that replace hvacsim's
+Both peers are controllers (``step(data) -> Decision``) that replace hvacsim's
 controller in :class:`hvacsim.simulate.ClosedLoop` (``loop.controller = peer``), so the
 plant, the truth and the forecasts are hvacsim's own. Each builds, from the same
-:class:`~hvacsim.mpc.problem.Structure` and, every step, the same
-:class:`~hvacsim.mpc.problem.StepData`, the NLP of docs/model.md (the one that
+:class:`~hvacsim.system.Structure` and, every step, the same
+:class:`~hvacsim.system.StepData`, the NLP of docs/model.md (the one that
 hvacsim/mpc/model.py states):
 
     minimise   Σ_k price_k P_T,k τ_h + penalty τ_h Σ_{j=1..W} Σ_z s_{j,z}
@@ -17,7 +17,14 @@ hvacsim/mpc/model.py states):
 
 where the band of StepData (row k: the band on the state at step k+1, the comfort margin
 already applied, NaN = no limit) gives T_min/T_max and the weights w (1 where the band has
-that limit, else 0), exactly as hvacsim.mpc.model.data_values does.
+that limit, else 0), exactly as hvacsim.mpc.model.data_values does. The fan, chiller
+and room-input formulas are the air handler's own (:class:`hvacsim.components.air_handler.
+AirHandler`, given per-zone lists of CasADi symbols), the SOC update the battery's
+(:class:`hvacsim.components.battery.Battery`), so they are written once. Like hvacsim's
+controllers, each peer takes x_0 from an estimator (``estimator.estimate(data)``; the
+default :class:`~hvacsim.estimators.FullStateEstimator` reads the RC plant's measured
+node temperatures) and the SOC from ``data.measurement.soc``, and tells the estimator the
+applied control at the end of the step.
 
 - :class:`CasadiEMPC`: one ``nlpsol('ipopt')`` built once on SX expressions, the data as its
   parameter vector ``p``. Decision variables are grouped per step k (x_{k+1}, SOC_{k+1},
@@ -54,10 +61,10 @@ import warnings
 import casadi as ca
 import numpy as np
 
-from hvacsim.controllers.base import Decision
-from hvacsim.mpc.problem import Plan, StepData, Structure
+from hvacsim.estimators import Estimator, FullStateEstimator
+from hvacsim.mpc.model import hvac_powers
 from hvacsim.mpc.solver import WARM_OPTIONS
-from hvacsim.plant import Control, PlantState
+from hvacsim.system import Control, Decision, Plan, StepData, Structure
 
 try:  # do-mpc calls numpy functions on casadi values; keep casadi's legacy result types quietly
     ca.GlobalOptions.setNumpyMode(-1)
@@ -80,44 +87,68 @@ def band_arrays(data: StepData) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.
 
 def cold_flows(st: Structure) -> np.ndarray:
     """hvacsim's cold-start flow: a tenth of the range above the minimum."""
-    return st.flow_min_kg_s + 0.1 * (st.flow_max_kg_s - st.flow_min_kg_s)
+    ahu = st.air_handler
+    return ahu.flow_min_kg_s + 0.1 * (ahu.flow_max_kg_s - ahu.flow_min_kg_s)
 
 
-def _powers(st: Structure, temps: np.ndarray, flows: np.ndarray, t_out: np.ndarray):
+def _powers(st: Structure, temps: np.ndarray, flows: np.ndarray, disturbances: np.ndarray):
     """Fan, chiller and HVAC power of a plan [kW] (numpy, for the Plan record)."""
-    rooms = temps[:-1, st.thermal.zone_index]
-    dp = st.return_ratio
-    chiller = (st.cp_air_j_per_kg_k / st.cop / 1000.0) * np.sum(
-        flows * (dp * rooms + (1.0 - dp) * t_out[:, None] - st.supply_air_temp_c), axis=1
-    )
-    fan = np.sum(st.fan_rated_power_w / 1000.0 * (flows / st.fan_rated_flow_kg_s) ** 3, axis=1)
+    fan, chiller = hvac_powers(st, flows, temps, disturbances)
     return fan, chiller, fan + chiller
 
 
 def _symbolic_step(st: Structure, x, u, d):
-    """x_{k+1} and P_H,k of one step, symbolically (x: n, u: m, d: 3)."""
-    th = st.thermal
+    """x_{k+1} and P_H,k of one step, symbolically (x: n, u: m, d: 3), with the air
+    handler's formulas applied to per-zone lists of symbols."""
+    th, ahu = st.thermal, st.air_handler
     room = [int(i) for i in th.zone_index]
-    m = len(room)
-    ts = st.supply_air_temp_c
-    v = ca.vertcat(*[u[z] * (ts[z] - x[room[z]]) for z in range(m)])
+    flows = [u[z] for z in range(len(room))]
+    rooms = [x[i] for i in room]
+    v = ca.vertcat(*ahu.room_input(flows, rooms))  # u ∘ (T_s − y)
     x_next = ca.mtimes(ca.DM(th.a), x) + ca.mtimes(ca.DM(th.b), v) + ca.mtimes(ca.DM(th.e), d)
-    dp = st.return_ratio
-    chiller = (st.cp_air_j_per_kg_k / st.cop / 1000.0) * sum(
-        u[z] * (dp * x[room[z]] + (1.0 - dp) * d[0] - ts[z]) for z in range(m)
-    )
-    fan = sum(
-        st.fan_rated_power_w[z] / 1000.0 * (u[z] / st.fan_rated_flow_kg_s[z]) ** 3 for z in range(m)
-    )
-    return x_next, chiller + fan
+    p_hvac = ahu.chiller_power_kw(flows, rooms, d[0]) + ahu.fan_power_kw(flows)
+    return x_next, p_hvac
+
+
+def _symbolic_battery(st: Structure, soc, power):
+    """SOC_{k+1} and the net battery power P_b,k (> 0 charging) of one step, symbolically;
+    ``power``: [P_b] (paper) or [P_ch, P_dis] (split)."""
+    bat = st.battery
+    if bat.model == "paper":
+        net, stored = power[0], bat.stored_kw(power[0])
+    else:
+        net, stored = power[0] - power[1], bat.stored_kw(power[0], power[1])
+    return bat.soc_after(soc, stored, st.dt_h), net
 
 
 def _fallback(st: Structure, previous: Plan | None):
     """Control when a solve fails: the previous plan shifted, or minimum flow."""
     if previous is not None and len(previous.battery_power_kw) > 1:
         p = previous.shifted(1)
-        return p, Control(p.flow_kg_s[0].copy(), float(p.battery_power_kw[0]))
-    return None, Control(st.flow_min_kg_s.copy(), 0.0)
+        return p, p.first_control()
+    return None, Control(st.air_handler.flow_min_kg_s.copy(), 0.0)
+
+
+class _NoResume:
+    """The peers run whole days in the benchmark: no checkpoint, no resumed run."""
+
+    name: str
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        raise NotImplementedError(f"the {self.name} peer cannot be checkpointed")
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        raise NotImplementedError(f"the {self.name} peer cannot resume a run")
+
+
+def _measured_soc(st: Structure, data: StepData) -> float:
+    """The measured SOC (0.0 without a battery, where nothing reads it)."""
+    if st.battery is None:
+        return 0.0
+    soc = data.measurement.soc
+    if soc is None:
+        raise ValueError("the structure has a battery but the measurement no SOC")
+    return float(soc)
 
 
 def _ipopt_own_time(stats: dict) -> tuple[float | None, float | None]:
@@ -131,17 +162,23 @@ def _ipopt_own_time(stats: dict) -> tuple[float | None, float | None]:
 
 
 # ------------------------------------------------------------------------- CasADi
-class CasadiEMPC:
+class CasadiEMPC(_NoResume):
     """The NL-EMPC in plain CasADi: nlpsol with Ipopt, built once, warm-started."""
 
     name = "casadi"
 
     def __init__(
-        self, st: Structure, options: dict | None = None, warm: str = "duals", expand: bool = True
+        self,
+        st: Structure,
+        options: dict | None = None,
+        warm: str = "duals",
+        expand: bool = True,
+        estimator: Estimator | None = None,
     ) -> None:
         if warm not in ("duals", "primal", "none"):
             raise ValueError(f"warm must be duals, primal or none, found {warm!r}")
         self.st, self.warm = st, warm
+        self.estimator: Estimator = estimator if estimator is not None else FullStateEstimator()
         th = st.thermal
         n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
         bat = st.battery
@@ -164,6 +201,7 @@ class CasadiEMPC:
         w = ca.SX.sym("w", nb * W)
         p = ca.SX.sym("p", n + 1 + npk * W)
         dt_h = st.dt_h
+        ahu = st.air_handler
         x_prev, soc_prev = p[0:n], p[n]
         obj, g, lbg, ubg = 0, [], [], []
         room = [int(i) for i in th.zone_index]
@@ -181,21 +219,15 @@ class CasadiEMPC:
             pbat = 0
             if bat is not None:
                 soc_next = blk[n]
-                keep = 1.0 - bat.decay_per_step
-                if bat.model == "paper":
-                    pbat = blk[self.sl_b][0]
-                    stored = bat.efficiency * pbat
-                else:
-                    pch, pdis = blk[self.sl_b][0], blk[self.sl_b][1]
-                    pbat = pch - pdis
-                    stored = bat.charge_efficiency * pch - pdis / bat.discharge_efficiency
-                g.append(soc_next - (keep * soc_prev + stored * dt_h / bat.capacity_kwh))
+                power = [blk[i] for i in range(self.sl_b.start, self.sl_b.stop)]
+                soc_pred, pbat = _symbolic_battery(st, soc_prev, power)
+                g.append(soc_next - soc_pred)
                 lbg.append(0.0)
                 ubg.append(0.0)
                 soc_prev = soc_next
             g.append(p_hvac)
             lbg.append(0.0)
-            ubg.append(float(st.hvac_power_max_kw))
+            ubg.append(float(ahu.power_max_kw))
             p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
             g.append(p_grid)
             lbg.append(0.0)
@@ -234,14 +266,15 @@ class CasadiEMPC:
             else:
                 lbx[self.sl_b] = 0.0
                 ubx[self.sl_b] = [bat.charge_max_kw, bat.discharge_max_kw]
-        lbx[self.sl_u], ubx[self.sl_u] = st.flow_min_kg_s, st.flow_max_kg_s
+        lbx[self.sl_u], ubx[self.sl_u] = ahu.flow_min_kg_s, ahu.flow_max_kg_s
         lbx[self.i_curt] = 0.0
         lbx[self.sl_s] = 0.0
         self.lbx_blk, self.ubx_blk = lbx, ubx
         self.last: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self.previous: Plan | None = None
 
-    def _params(self, data: StepData) -> np.ndarray:
+    def _params(self, data: StepData, temps0: np.ndarray) -> np.ndarray:
+        """The parameter vector p: x_0, SOC_0 and each step's data."""
         tmin, tmax, wmin, wmax = band_arrays(data)
         per = np.column_stack(
             [
@@ -255,14 +288,15 @@ class CasadiEMPC:
                 wmax,
             ]
         )
-        soc0 = data.soc0 if data.soc0 is not None else 0.0
-        return np.concatenate([data.x0, [soc0], per.ravel()])
+        return np.concatenate([temps0, [_measured_soc(self.st, data)], per.ravel()])
 
-    def _cold(self, data: StepData) -> np.ndarray:
+    def _cold(self, data: StepData, temps0: np.ndarray) -> np.ndarray:
+        """hvacsim's cold start: x_0 = ``temps0`` held over the window, flows at a tenth,
+        battery idle."""
         blk = np.zeros((self.W, self.nb))
-        blk[:, self.sl_x] = data.x0
+        blk[:, self.sl_x] = temps0
         if self.st.battery is not None:
-            blk[:, self.sl_soc] = data.soc0
+            blk[:, self.sl_soc] = _measured_soc(self.st, data)
         blk[:, self.sl_u] = cold_flows(self.st)
         return blk.ravel()
 
@@ -270,10 +304,13 @@ class CasadiEMPC:
         b = v.reshape(self.W, width)
         return np.vstack([b[1:], b[-1:]]).ravel()
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
+    def step(self, data: StepData) -> Decision:
+        """Estimate x_0, solve the window's NLP (warm after the first step), apply its
+        first control."""
         t0 = time.perf_counter()
         st, W, nb = self.st, self.W, self.nb
-        p = self._params(data)
+        temps0 = self.estimator.estimate(data)  # x_0, the node temperatures
+        p = self._params(data, temps0)
         lbx = np.tile(self.lbx_blk, W)
         ubx = np.tile(self.ubx_blk, W)
         ubx[self.i_curt :: nb] = data.pv_kw
@@ -287,7 +324,7 @@ class CasadiEMPC:
                 kwargs["lam_x0"] = self._shift(lam_x, nb)
                 kwargs["lam_g0"] = self._shift(lam_g, self.ng_k)
         else:
-            kwargs["x0"] = self._cold(data)
+            kwargs["x0"] = self._cold(data, temps0)
         t_solve = time.perf_counter()
         r = solver(**kwargs)
         solver_wall = time.perf_counter() - t_solve
@@ -298,14 +335,15 @@ class CasadiEMPC:
         if ok:
             x = np.asarray(r["x"]).ravel()
             self.last = (x, np.asarray(r["lam_x"]).ravel(), np.asarray(r["lam_g"]).ravel())
-            plan = self._plan(data, x, float(r["f"]))
+            plan = self._plan(data, temps0, x, float(r["f"]))
             self.previous = plan
-            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            control = plan.first_control()
             objective = plan.objective
         else:
             plan, control = _fallback(st, self.previous)
             self.previous, objective = plan, float("nan")
             status = f"fallback-shifted-plan: {status}"
+        self.estimator.applied(control, data)
         return Decision(
             control=control,
             plan=plan if ok else None,
@@ -317,18 +355,19 @@ class CasadiEMPC:
             ipopt_time_s=ipopt_own,
         )
 
-    def _plan(self, data: StepData, x: np.ndarray, objective: float) -> Plan:
+    def _plan(self, data: StepData, temps0: np.ndarray, x: np.ndarray, objective: float) -> Plan:
+        """The plan of a solution ``x`` from the node temperatures ``temps0``."""
         st, W, m = self.st, self.W, self.m
         blk = x.reshape(W, self.nb)
-        temps = np.vstack([data.x0, blk[:, self.sl_x]])
+        temps = np.vstack([temps0, blk[:, self.sl_x]])
         flows = blk[:, self.sl_u]
         if st.battery is None:
             soc, pb = np.full(W + 1, np.nan), np.zeros(W)
         else:
-            soc = np.concatenate([[data.soc0], blk[:, self.sl_soc].ravel()])
+            soc = np.concatenate([[_measured_soc(st, data)], blk[:, self.sl_soc].ravel()])
             b = blk[:, self.sl_b]
             pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
-        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances[:, 0])
+        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances)
         curt = blk[:, self.i_curt]
         grid = p_hvac + data.load_kw + pb - data.pv_kw + curt
         return Plan(
@@ -354,18 +393,19 @@ def _import_do_mpc():
     return do_mpc
 
 
-class DoMPCEMPC:
+class DoMPCEMPC(_NoResume):
     """The NL-EMPC in do-mpc: discrete-time model, tvp forecasts, nl constraints."""
 
     name = "do-mpc"
 
-    def __init__(self, st: Structure) -> None:
+    def __init__(self, st: Structure, estimator: Estimator | None = None) -> None:
         do_mpc = _import_do_mpc()
         self.st = st
+        self.estimator: Estimator = estimator if estimator is not None else FullStateEstimator()
         th = st.thermal
         n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
         self.n, self.m, self.W = n, m, W
-        bat = st.battery
+        bat, ahu = st.battery, st.air_handler
         room = [int(i) for i in th.zone_index]
         dt_h = st.dt_h
 
@@ -387,16 +427,10 @@ class DoMPCEMPC:
         pbat = 0
         if bat is not None:
             soc = model.set_variable("_x", "soc")
-            keep = 1.0 - bat.decay_per_step
-            if bat.model == "paper":
-                pb = model.set_variable("_u", "pb")
-                pbat, stored = pb, bat.efficiency * pb
-            else:
-                pch = model.set_variable("_u", "pch")
-                pdis = model.set_variable("_u", "pdis")
-                pbat = pch - pdis
-                stored = bat.charge_efficiency * pch - pdis / bat.discharge_efficiency
-            model.set_rhs("soc", keep * soc + stored * dt_h / bat.capacity_kwh)
+            names = ("pb",) if bat.model == "paper" else ("pch", "pdis")
+            power = [model.set_variable("_u", name) for name in names]
+            soc_next, pbat = _symbolic_battery(st, soc, power)
+            model.set_rhs("soc", soc_next)
         model.set_expression("p_grid", p_hvac + pload + pbat - pv + pcurt)
         model.set_expression("p_hvac", p_hvac)
         model.set_expression("y_next", ca.vertcat(*[T_next[room[z]] for z in range(m)]))
@@ -418,8 +452,8 @@ class DoMPCEMPC:
         if bat is not None:
             rterm |= {"pb": 0.0} if bat.model == "paper" else {"pch": 0.0, "pdis": 0.0}
         mpc.set_rterm(**rterm)
-        mpc.bounds["lower", "_u", "u"] = st.flow_min_kg_s
-        mpc.bounds["upper", "_u", "u"] = st.flow_max_kg_s
+        mpc.bounds["lower", "_u", "u"] = ahu.flow_min_kg_s
+        mpc.bounds["upper", "_u", "u"] = ahu.flow_max_kg_s
         mpc.bounds["lower", "_u", "pcurt"] = 0.0
         mpc.bounds["lower", "_u", "s"] = 0.0
         if bat is not None:
@@ -434,7 +468,7 @@ class DoMPCEMPC:
                 mpc.bounds["lower", "_u", "pdis"] = 0.0
                 mpc.bounds["upper", "_u", "pdis"] = bat.discharge_max_kw
         mpc.set_nl_cons("hvac_low", -aux["p_hvac"], ub=0.0)
-        mpc.set_nl_cons("hvac_high", aux["p_hvac"], ub=float(st.hvac_power_max_kw))
+        mpc.set_nl_cons("hvac_high", aux["p_hvac"], ub=float(ahu.power_max_kw))
         mpc.set_nl_cons("grid", -aux["p_grid"], ub=0.0)
         mpc.set_nl_cons("curtail", inp["pcurt"] - tvp["pv"], ub=0.0)
         y_next, s_next = aux["y_next"], inp["s"]
@@ -463,17 +497,20 @@ class DoMPCEMPC:
             tv["_tvp", k, "wmin"] = wmin[j]
             tv["_tvp", k, "wmax"] = wmax[j]
 
-    def _x0(self, data: StepData) -> np.ndarray:
-        x = list(data.x0)
+    def _x0(self, data: StepData, temps0: np.ndarray) -> np.ndarray:
+        """do-mpc's initial state: the node temperatures ``temps0``, then the SOC."""
+        x = list(temps0)
         if self._has_bat:
-            x.append(data.soc0)
+            x.append(_measured_soc(self.st, data))
         return np.array(x, dtype=float).reshape(-1, 1)
 
-    def step(self, state: PlantState, data: StepData) -> Decision:
+    def step(self, data: StepData) -> Decision:
+        """Estimate x_0, solve the window's NLP (do-mpc's own warm start after the first
+        step), apply its first control."""
         t0 = time.perf_counter()
         mpc, st = self.mpc, self.st
         self._load(data)
-        x0 = self._x0(data)
+        x0 = self._x0(data, self.estimator.estimate(data))
         if self._first:  # hvacsim's cold start: the state held, flows at a tenth, idle
             mpc.x0 = x0
             u0 = mpc.u0
@@ -492,12 +529,13 @@ class DoMPCEMPC:
             objective = float(self._objective(mpc.opt_x_num, mpc.opt_p_num))
             plan = self._plan(data, objective)
             self.previous = plan
-            control = Control(plan.flow_kg_s[0].copy(), float(plan.battery_power_kw[0]))
+            control = plan.first_control()
             del u0
         else:
             plan, control = _fallback(st, self.previous)
             self.previous, objective = plan, float("nan")
             status = f"fallback-shifted-plan: {status}"
+        self.estimator.applied(control, data)
         return Decision(
             control=control,
             plan=plan if ok else None,
@@ -525,7 +563,7 @@ class DoMPCEMPC:
             soc = xs[:, n]
             o = 2 * m + 1
             pb = us[:, o] if bat.model == "paper" else us[:, o] - us[:, o + 1]
-        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances[:, 0])
+        fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances)
         grid = p_hvac + data.load_kw + pb - data.pv_kw + curt
         return Plan(
             temps_c=temps.copy(),
