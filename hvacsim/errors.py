@@ -57,3 +57,23 @@ class OutputExistsError(HvacsimError, FileExistsError):
 
 class SolverUnavailableError(HvacsimError, RuntimeError):
     """The configured solver cannot be loaded on this machine."""
+
+
+class KeyedError(ValueError):
+    """A validation error of a model-level check that knows which key is at fault.
+
+    The key is relative to the model being validated: dotted text (list positions as
+    numbers), or a tuple of its parts when a part holds a dot itself (a sweep's
+    ``grid.<dotted key>``).
+    """
+
+    def __init__(self, key: str | tuple[str | int, ...], message: str) -> None:
+        self.key = key
+        super().__init__(message)
+
+    @property
+    def parts(self) -> tuple[str | int, ...]:
+        """The key as a tuple of mapping keys and list positions."""
+        if isinstance(self.key, tuple):
+            return self.key
+        return tuple(int(p) if p.isdigit() else p for p in self.key.split("."))

@@ -18,21 +18,25 @@ import math
 import re
 import zoneinfo
 from pathlib import Path
-from typing import Annotated, Any, Literal, get_args, get_origin
+from types import UnionType
+from typing import Annotated, Any, Literal, Union, get_args, get_origin
 
 import pandas as pd
 import yaml
 from pydantic import (
     BaseModel,
     ConfigDict,
+    Discriminator,
     Field,
+    Tag,
     ValidationError,
     field_validator,
     model_validator,
 )
 from pydantic_core import ErrorDetails
 
-from hvacsim.errors import ScenarioError
+from hvacsim.components.battery import PaperBattery, SplitBattery
+from hvacsim.errors import KeyedError, ScenarioError
 
 log = logging.getLogger(__name__)
 
@@ -63,26 +67,6 @@ DataFile = Annotated[str, DATA_FILE]
 """A path to a data file (CSV, EPW): give a field this type to make it one."""
 
 _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
-
-
-class KeyedError(ValueError):
-    """A validation error of a model-level check that knows which key is at fault.
-
-    The key is relative to the model being validated: dotted text (list positions as
-    numbers), or a tuple of its parts when a part holds a dot itself (a sweep's
-    ``grid.<dotted key>``).
-    """
-
-    def __init__(self, key: str | tuple[str | int, ...], message: str) -> None:
-        self.key = key
-        super().__init__(message)
-
-    @property
-    def parts(self) -> tuple[str | int, ...]:
-        """The key as a tuple of mapping keys and list positions."""
-        if isinstance(self.key, tuple):
-            return self.key
-        return tuple(int(p) if p.isdigit() else p for p in self.key.split("."))
 
 
 class YamlLoader(yaml.SafeLoader):
@@ -645,54 +629,26 @@ class PVConfig(_Model):
 
 PV_PVWATTS_ONLY = tuple(k for k in PVConfig.model_fields if k not in ("rated_kw", "csv", "model"))
 
-# parameters that a battery model does not use
-_BATTERY_ONLY_FOR = {
-    "paper": {"charge_efficiency", "discharge_efficiency"},
-    "split": {"efficiency"},
-}
+# the error type of a tagged union whose `model` key names no member
+UNKNOWN_MODEL = "unknown_model"
 
 
-class BatteryConfig(_Model):
-    """The battery (model paper or split; docs/model.md)."""
+def _battery_model(value: Any) -> str | None:
+    """The battery model a ``battery:`` mapping names ('paper' if it names none)."""
+    if isinstance(value, dict):
+        return value.get("model", "paper")
+    return getattr(value, "model", None)
 
-    model: Literal["paper", "split"] = Field("paper", description="battery model")
-    capacity_kwh: PosFloat = Field(description="Q_bat [kWh]")
-    soc_initial: Fraction = Field(description="SOC at the start [-]")
-    soc_min: Fraction = Field(0.0, description="E- [-]")
-    soc_max: Fraction = Field(1.0, description="E+ [-]")
-    charge_max_kw: NonNegFloat = Field(description="c_r [kW]")
-    discharge_max_kw: NonNegFloat = Field(description="d_r [kW]")
-    efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
-        0.95, description="rho, model 'paper' only [-]"
-    )
-    charge_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
-        0.95, description="eta_c, model 'split' only [-]"
-    )
-    discharge_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
-        0.95, description="eta_d, model 'split' only [-]"
-    )
-    decay_per_step: Annotated[float, Field(ge=0, lt=1)] = Field(
-        0.0, description="nu, self-discharge per step [-]"
-    )
 
-    @model_validator(mode="after")
-    def _check(self) -> BatteryConfig:
-        if self.soc_min > self.soc_max:
-            raise KeyedError(
-                "soc_min", f"soc_min ({self.soc_min}) must not exceed soc_max ({self.soc_max})"
-            )
-        if not self.soc_min <= self.soc_initial <= self.soc_max:
-            raise KeyedError(
-                "soc_initial",
-                f"soc_initial ({self.soc_initial}) must lie in [soc_min, soc_max] = "
-                f"[{self.soc_min}, {self.soc_max}]",
-            )
-        bad = _BATTERY_ONLY_FOR[self.model] & self.model_fields_set
-        if bad:
-            raise KeyedError(
-                sorted(bad)[0], f"{sorted(bad)} do not apply to battery model '{self.model}'"
-            )
-        return self
+# the battery: one class per model (hvacsim.components.battery), chosen by `model`
+BatteryConfig = Annotated[
+    Annotated[PaperBattery, Tag("paper")] | Annotated[SplitBattery, Tag("split")],
+    Discriminator(
+        _battery_model,
+        custom_error_type=UNKNOWN_MODEL,
+        custom_error_message="expected battery model 'paper' or 'split'",
+    ),
+]
 
 
 class ForecastErrorConfig(_Model):
@@ -786,6 +742,35 @@ class LinearisationConfig(_Model):
     )
 
 
+class EstimatorConfig(_Model):
+    """How a model-based controller gets its model's initial state from the plant's
+    measurement (docs/architecture.md)."""
+
+    kind: Literal["full-state", "kalman"] = Field(
+        "full-state",
+        description="full-state: the plant reports every node of the RC model (the rc plant "
+        "does); kalman: a Kalman filter on the controller's RC model from the measured room "
+        "temperatures",
+    )
+    initial_std_k: PosFloat = Field(
+        2.0, description="kalman: standard deviation of the first estimate's error [K]"
+    )
+    process_std_k: PosFloat = Field(
+        0.05, description="kalman: standard deviation of the model's error per step, every node [K]"
+    )
+    measurement_std_k: PosFloat = Field(
+        0.1, description="kalman: standard deviation of a room temperature measurement [K]"
+    )
+
+
+class PlantConfig(_Model):
+    """What the controller acts on."""
+
+    kind: Literal["rc"] = Field(
+        "rc", description="rc: the scenario's own RC network (building:) with its equipment"
+    )
+
+
 class ControllerConfig(_Model):
     kind: Literal["nl-empc", "thermostat", "linear-mpc"] = Field(
         "nl-empc",
@@ -819,6 +804,10 @@ class ControllerConfig(_Model):
         "the plant keeps the exact model; 0 keeps every entry (docs/model.md) [-]",
     )
     solver: SolverConfig = Field(default_factory=SolverConfig)
+    estimator: EstimatorConfig = Field(
+        default_factory=EstimatorConfig,
+        description="MPC kinds: the model's initial state from the plant's measurement",
+    )
     thermostat: ThermostatConfig = Field(
         default_factory=ThermostatConfig, description="parameters of kind thermostat"
     )
@@ -849,6 +838,7 @@ class Scenario(_Model):
     battery: BatteryConfig | None = None
     forecast_error: ForecastErrorConfig = Field(default_factory=ForecastErrorConfig)
     controller: ControllerConfig = Field(default_factory=ControllerConfig)
+    plant: PlantConfig = Field(default_factory=PlantConfig)
 
     @model_validator(mode="after")
     def _horizon(self) -> Scenario:
@@ -920,9 +910,6 @@ class Scenario(_Model):
     def to_dict(self) -> dict[str, Any]:
         """Plain data with every default filled in (what scenario.resolved.yaml holds)."""
         data = self.model_dump(mode="python")
-        if self.battery is not None:  # leave out the other battery model's parameters
-            for key in _BATTERY_ONLY_FOR[self.battery.model]:
-                data["battery"].pop(key)
         if self.pv is not None and self.pv.model == "paper":  # nor pvwatts' parameters
             for key in PV_PVWATTS_ONLY:
                 data["pv"].pop(key)
@@ -997,14 +984,35 @@ def _unwrap(annotation: Any) -> Any:
     return annotation
 
 
-def _fields_at(loc: tuple, model: type[BaseModel] | None = None) -> list[str]:
-    """Return the names of the fields allowed in the mapping at ``loc`` of a ``model``.
+def _tagged_members(annotation: Any) -> dict[str, type[BaseModel]]:
+    """The models of a tagged union (``Annotated[Model, Tag(t)] | …``) by tag; {} for
+    any other annotation."""
+    out: dict[str, type[BaseModel]] = {}
+    origin = get_origin(annotation)
+    if origin is Annotated:
+        inner, *meta = get_args(annotation)
+        tags = [m.tag for m in meta if isinstance(m, Tag)]
+        if tags and isinstance(inner, type) and issubclass(inner, BaseModel):
+            return {tags[0]: inner}
+        return _tagged_members(inner)
+    if origin in (Union, UnionType):
+        for arg in get_args(annotation):
+            out.update(_tagged_members(arg))
+    return out
 
-    ``model`` defaults to :class:`Scenario`; the path steps through model fields, list
-    positions and the values of mappings.
-    """
+
+def _walk(loc: tuple, model: type[BaseModel] | None = None) -> tuple[tuple, Any]:
+    """Follow ``loc`` (pydantic's error location) through ``model`` (default
+    :class:`Scenario`): the key path without the tags of tagged unions (the battery's
+    model, say), and the annotation reached (None where the path leaves the models)."""
     ann: Any = Scenario if model is None else model
+    key: list[Any] = []
     for part in loc:
+        tagged = _tagged_members(ann)
+        if part in tagged:  # pydantic names the union member it validated against
+            ann = tagged[part]
+            continue
+        key.append(part)
         ann = _unwrap(ann)
         if isinstance(ann, type) and issubclass(ann, BaseModel) and part in ann.model_fields:
             ann = ann.model_fields[part].annotation
@@ -1013,7 +1021,17 @@ def _fields_at(loc: tuple, model: type[BaseModel] | None = None) -> list[str]:
         elif get_origin(ann) is dict:
             ann = get_args(ann)[1]
         else:
-            return []
+            ann = None
+    return tuple(key), ann
+
+
+def _fields_at(loc: tuple, model: type[BaseModel] | None = None) -> list[str]:
+    """Return the names of the fields allowed in the mapping at ``loc`` of a ``model``.
+
+    ``model`` defaults to :class:`Scenario`; the path steps through model fields, list
+    positions, the values of mappings and the tags of tagged unions.
+    """
+    _, ann = _walk(loc, model)
     ann = _unwrap(ann)
     if isinstance(ann, type) and issubclass(ann, BaseModel):
         return list(ann.model_fields)
@@ -1036,9 +1054,13 @@ def _format_error(
         for p in err["loc"]
         if not (isinstance(p, str) and (p.startswith("function-") or p == "[key]"))
     )  # pydantic's steps into validators and to a mapping's key are not key path parts
+    raw = loc
+    loc, _ = _walk(loc, model)
     cause = (err.get("ctx") or {}).get("error")
     if isinstance(cause, KeyedError):
         loc += cause.parts
+    if err["type"] == UNKNOWN_MODEL:  # the union's `model` key is at fault
+        loc += ("model",)
     key = ".".join(str(p) for p in loc)
     line = None
     for n in range(len(loc), -1, -1):
@@ -1047,12 +1069,15 @@ def _format_error(
             break
     kind = err["type"]
     if kind == "extra_forbidden":
-        allowed = _fields_at(loc[:-1], model)
+        allowed = _fields_at(raw[:-1], model)
         close = difflib.get_close_matches(str(loc[-1]), allowed, n=1)
         hint = f" — did you mean '{close[0]}'?" if close else ""
         msg = (
             f"unknown key{hint} Expected one of: {', '.join(allowed)}" if allowed else "unknown key"
         )
+    elif kind == UNKNOWN_MODEL:
+        found = err.get("input")
+        msg = f"{err['msg']} (found {found.get('model')!r})" if isinstance(found, dict) else err["msg"]
     elif kind == "missing":
         msg = "required key is missing"
     else:

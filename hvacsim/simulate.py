@@ -9,7 +9,6 @@ from dataclasses import dataclass, field, fields
 import numpy as np
 
 from hvacsim.components.air_handler import AirHandler
-from hvacsim.components.battery import BATTERY_MODELS, Battery
 from hvacsim.controllers import Controller, make_controller
 from hvacsim.physics import rc_network
 from hvacsim.plants import Plant, make_plant
@@ -36,15 +35,6 @@ def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
     return rc_network.discretise(cont, scenario.time.dt_s)
 
 
-def battery_of(scenario: Scenario) -> Battery | None:
-    """The scenario's battery component (None without one)."""
-    bat = scenario.battery
-    if bat is None or isinstance(bat, Battery):
-        return bat
-    cls = BATTERY_MODELS[bat.model]
-    return cls(**{k: getattr(bat, k) for k in cls.model_fields})
-
-
 def structure_of(scenario: Scenario) -> Structure:
     """The building, its equipment and the controller's window, from a scenario."""
     b = scenario.building
@@ -58,7 +48,7 @@ def structure_of(scenario: Scenario) -> Structure:
             return_ratio=b.return_ratio,
             power_max_kw=b.hvac_power_max_kw,
         ),
-        battery=battery_of(scenario),
+        battery=scenario.battery,
         comfort_penalty_per_kh=scenario.controller.comfort_penalty_per_kh,
         demand_charge_per_kw=scenario.tariff.demand_charge_per_kw,
     )
@@ -110,7 +100,9 @@ class ClosedLoop:
         # what the controller is told: the forecast, or the truth itself
         perfect = scenario.controller.forecast == "perfect"
         self.told = self.profiles.truth if perfect else self.profiles.forecast
-        self.plant: Plant = plant if plant is not None else make_plant(scenario, self.structure)
+        self.plant: Plant = (
+            plant if plant is not None else make_plant(scenario, self.structure, scenario.plant.kind)
+        )
         self.controller: Controller = (
             controller
             if controller is not None

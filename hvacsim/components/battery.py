@@ -26,6 +26,8 @@ from typing import Annotated, Any, ClassVar, Literal
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from hvacsim.errors import KeyedError
+
 __all__ = ["BATTERY_MODELS", "Battery", "PaperBattery", "SplitBattery", "split_net_power"]
 
 Fraction = Annotated[float, Field(ge=0, le=1)]
@@ -56,10 +58,21 @@ class Battery(BaseModel):
     # names of the MPC variables that hold its power (see add_to_model)
     POWER_VARIABLES: ClassVar[tuple[str, ...]] = ()
 
+    @model_validator(mode="before")
+    @classmethod
+    def _own_keys(cls, data: Any) -> Any:
+        """Name the keys that belong to another battery model as such."""
+        if isinstance(data, dict):
+            mine = set(cls.model_fields)
+            others = {k for c in BATTERY_MODELS.values() for k in c.model_fields} - mine
+            bad = sorted(others & set(data))
+            if bad:
+                model = data.get("model", cls.model_fields["model"].default)
+                raise KeyedError(bad[0], f"{bad} do not apply to battery model '{model}'")
+        return data
+
     @model_validator(mode="after")
     def _limits(self) -> Battery:
-        from hvacsim.scenario import KeyedError
-
         if self.soc_min > self.soc_max:
             raise KeyedError(
                 "soc_min", f"soc_min ({self.soc_min}) must not exceed soc_max ({self.soc_max})"

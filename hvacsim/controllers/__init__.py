@@ -99,8 +99,8 @@ def make_estimator(scenario: Scenario, structure: Structure) -> Estimator:
     """The estimator of ``controller.estimator`` on the controller's model."""
     from hvacsim.estimators import FullStateEstimator, KalmanFilter
 
-    cfg = getattr(scenario.controller, "estimator", None)
-    if cfg is None or cfg.kind == "full-state":
+    cfg = scenario.controller.estimator
+    if cfg.kind == "full-state":
         return FullStateEstimator()
     return KalmanFilter(
         structure,
