@@ -7,36 +7,10 @@ From Python::
     res.summary()            # summary.csv as a DataFrame
 
 ``load_sweep`` and ``expand_cases`` read and validate a sweep file without running it.
+The names this package exports are listed once, in ``hvacsim.sweep.engine.__all__``.
 """
 
 from __future__ import annotations
 
-from hvacsim.sweep.engine import CaseResult, Progress, SweepResult, carry_over, run_sweep
-from hvacsim.sweep.spec import (
-    Case,
-    Param,
-    PivotSpec,
-    PlotSpec,
-    SweepError,
-    SweepSpec,
-    expand_cases,
-    load_sweep,
-    scenario_hash,
-)
-
-__all__ = [
-    "Case",
-    "CaseResult",
-    "Param",
-    "PivotSpec",
-    "PlotSpec",
-    "Progress",
-    "SweepError",
-    "SweepResult",
-    "SweepSpec",
-    "carry_over",
-    "expand_cases",
-    "load_sweep",
-    "run_sweep",
-    "scenario_hash",
-]
+from hvacsim.sweep.engine import *  # noqa: F403 - the API is engine.__all__
+from hvacsim.sweep.engine import __all__ as __all__

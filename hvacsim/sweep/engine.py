@@ -36,6 +36,24 @@ from hvacsim.sweep.spec import (
 )
 from hvacsim.sweep.worker import make_task
 
+# The package's API: hvacsim.sweep re-exports exactly these names (the spec's among them).
+__all__ = [
+    "Case",
+    "CaseResult",
+    "Param",
+    "PivotSpec",
+    "PlotSpec",
+    "Progress",
+    "SweepError",
+    "SweepResult",
+    "SweepSpec",
+    "carry_over",
+    "expand_cases",
+    "load_sweep",
+    "run_sweep",
+    "scenario_hash",
+]
+
 log = logging.getLogger("hvacsim.sweep")
 
 # A carried SOC this far outside [soc_min, soc_max] is float noise (Ipopt's bound

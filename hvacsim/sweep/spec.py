@@ -7,6 +7,10 @@ inline mapping) and parameters by dotted key path, the same paths and YAML value
 samples) are combined by Cartesian product, in that order. Every expanded case is
 validated as a scenario by :func:`expand_cases` before anything runs.
 
+The file's structure is the pydantic model :class:`SweepFile` (unknown keys are errors,
+types are strict, as in a scenario); :func:`load_sweep` turns it into a
+:class:`SweepSpec`, whose parameters know the YAML line that gives them.
+
 Errors are :class:`SweepError` (a :class:`~hvacsim.errors.ScenarioError`): they name
 the file, the key path and, where known, the YAML line.
 """
@@ -16,7 +20,6 @@ from __future__ import annotations
 import contextlib
 import copy
 import datetime as _dt
-import difflib
 import hashlib
 import itertools
 import json
@@ -26,13 +29,25 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, cast
 
 import numpy as np
 import pandas as pd
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidatorFunctionWrapHandler,
+    WrapValidator,
+    field_validator,
+    model_validator,
+)
 
 from hvacsim.errors import ScenarioError
 from hvacsim.scenario import (
+    KeyedError,
     Scenario,
     _line_index,
     assign,
@@ -41,30 +56,15 @@ from hvacsim.scenario import (
     read_yaml,
     resolve_data_paths,
     validate_data,
+    validation_error,
     value_at,
 )
 
-TOP_KEYS = (
-    "name",
-    "description",
-    "base",
-    "set",
-    "cases",
-    "grid",
-    "zip",
-    "random",
-    "chain",
-    "pivot",
-    "plot",
-)
-CASE_KEYS = ("id", "label", "tags", "set")
-RANDOM_KEYS = ("samples", "seed", "params")
 DISTRIBUTIONS = ("uniform", "loguniform", "integers", "choice")
-PIVOT_KEYS = ("rows", "columns", "metric", "format", "title", "reference")
-PLOT_KEYS = ("x", "lines", "metric")
 # columns of summary.csv that tags may not shadow
 FIXED_COLUMNS = ("case_id", "label", "status", "error", "wall_time_s", "scenario_hash")
 ID_PATTERN = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+=-]*$")
+TAG_PATTERN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 MAX_ID_LENGTH = 120
 # bump when the hashed content changes meaning. 2: every data file (DataFile) is hashed
 # by its contents, not only weather/loads/pv csv
@@ -72,8 +72,10 @@ HASH_FORMAT = 2
 
 
 class SweepError(ScenarioError):
-    """A sweep file (or a case it expands to) is malformed or invalid. When several
-    cases are invalid, ``errors`` holds each one's error."""
+    """A sweep file (or a case it expands to) is malformed or invalid.
+
+    When several cases are invalid, ``errors`` holds each one's error.
+    """
 
     errors: list[SweepError]
 
@@ -166,17 +168,15 @@ class SweepSpec:
 
     @property
     def folder(self) -> Path:
+        """The sweep file's folder (what an override's relative data path is relative to)."""
         return self.path.resolve().parent
 
     def line(self, *path: Any) -> int | None:
-        """Line of a key path of the sweep file (or of its nearest parent)."""
-        for n in range(len(path), -1, -1):
-            if path[:n] in self.lines:
-                return self.lines[path[:n]]
-        return None
+        """Return the line of a key path of the sweep file (or of its nearest parent)."""
+        return _line(self.lines, path)
 
     def varied_keys(self) -> list[str]:
-        """Dotted keys set by cases, grid, zip or random, in order of first appearance."""
+        """Return the dotted keys set by cases, grid, zip or random, first seen first."""
         keys: list[str] = []
         for c in self.cases or ():
             keys += [p.key for p in c.set]
@@ -185,6 +185,7 @@ class SweepSpec:
         return list(dict.fromkeys(keys))
 
     def tag_names(self) -> list[str]:
+        """Return the names of the cases' tags, first seen first."""
         return list(dict.fromkeys(t for c in self.cases or () for t in c.tags))
 
 
@@ -203,30 +204,27 @@ class Case:
     line: int | None = None
 
     def build(self, carry: Sequence[Param] = ()) -> Scenario:
-        """The case's scenario; ``carry`` overrides are applied before the case's own
-        (they replace the base's values, the case's own parameters win)."""
+        """Return the case's scenario, ``carry`` overrides applied before the case's own.
+
+        The carried values replace the base's; the case's own parameters win.
+        """
         return build_scenario(self.spec, [*carry, *self.own], case_id=self.id)
 
     def data(self, carry: Sequence[Param] = ()) -> dict[str, Any]:
-        """The raw scenario data that :meth:`build` validates."""
+        """Return the raw scenario data that :meth:`build` validates."""
         return build_data(self.spec, [*carry, *self.own], case_id=self.id)
 
 
 # ------------------------------------------------------------------------ helpers
-def _err(spec_path: Path | str, lines: dict, path: tuple, message: str) -> SweepError:
-    line = None
+def _line(lines: dict[tuple, int], path: tuple) -> int | None:
+    """Return the line of ``path`` (or of its nearest parent) in a line index.
+
+    ``lines`` is what :func:`hvacsim.scenario._line_index` returns.
+    """
     for n in range(len(path), -1, -1):
         if path[:n] in lines:
-            line = lines[path[:n]]
-            break
-    key = ".".join(str(p) for p in path) or None
-    return SweepError(message, file=str(spec_path), key=key, line=line)
-
-
-def _unknown(found: str, allowed: Sequence[str]) -> str:
-    close = difflib.get_close_matches(found, allowed, n=1)
-    hint = f" — did you mean '{close[0]}'?" if close else ""
-    return f"unknown key{hint} Expected one of: {', '.join(allowed)}"
+            return lines[path[:n]]
+    return None
 
 
 def _is_number(v: Any) -> bool:
@@ -234,23 +232,18 @@ def _is_number(v: Any) -> bool:
 
 
 def apply_override(data: dict[str, Any], key: str, value: Any) -> None:
-    """Set ``key`` (a dotted path) to a copy of ``value`` in raw scenario data, as ``--set``
-    does (:func:`hvacsim.scenario.assign`)."""
+    """Set ``key`` (a dotted path) to a copy of ``value`` in raw scenario data.
+
+    As ``--set`` does (:func:`hvacsim.scenario.assign`).
+    """
     assign(data, key, copy.deepcopy(value))
 
 
-def _check_key(spec_path: Path, lines: dict, where: tuple, key: Any) -> str:
-    if not isinstance(key, str) or not key.strip():
-        raise _err(spec_path, lines, where, f"expected a dotted key path, found {key!r}")
-    parts = key.split(".")
-    if not all(p.strip() == p and p for p in parts):
-        raise _err(spec_path, lines, where, f"malformed key path {key!r}")
-    return key
-
-
 def display(value: Any) -> str:
-    """A parameter value as text (summary.csv, labels, table.md): numbers and strings
-    as they are, anything else as JSON (null, true, lists, mappings)."""
+    """Write a parameter value as text (summary.csv, labels, table.md).
+
+    Numbers and strings as they are, anything else as JSON (null, true, lists, mappings).
+    """
     if isinstance(value, str):
         return value
     if _is_number(value):
@@ -261,8 +254,10 @@ def display(value: Any) -> str:
 
 
 def _slug(text: str, *, leading_dash: bool = False) -> str:
-    """Text made safe for a folder name; ``leading_dash`` keeps a minus sign in front
-    (a negative value inside an id)."""
+    """Make text safe for a folder name.
+
+    ``leading_dash`` keeps a minus sign in front (a negative value inside an id).
+    """
     s = re.sub(r"-{2,}", "-", re.sub(r"[^A-Za-z0-9._+=-]+", "-", text))
     s = s.rstrip("-") if leading_dash and text.startswith("-") else s.strip("-")
     return s or "x"
@@ -277,7 +272,7 @@ def _short_hash(obj: Any) -> str:
 
 
 def short_keys(keys: Sequence[str]) -> dict[str, str]:
-    """The shortest dotted suffix of each key that no other key ends with."""
+    """Return the shortest dotted suffix of each key that no other key ends with."""
     out = {}
     for k in keys:
         parts = k.split(".")
@@ -289,320 +284,359 @@ def short_keys(keys: Sequence[str]) -> dict[str, str]:
     return out
 
 
-# ------------------------------------------------------------------------ parsing
-def _params_mapping(spec_path: Path, lines: dict, where: tuple, raw: Any) -> tuple[Param, ...]:
-    """A mapping of dotted key -> value (``set:``)."""
-    if not isinstance(raw, dict):
-        raise _err(
-            spec_path,
-            lines,
-            where,
-            f"expected a mapping of dotted key paths to values, found {type(raw).__name__}",
-        )
-    return tuple(
-        Param(_check_key(spec_path, lines, (*where, k), k), v, _line(lines, (*where, k)))
-        for k, v in raw.items()
-    )
+# ------------------------------------------------------------ the sweep file's schema
+class _SweepModel(BaseModel):
+    """Base of the sweep file's models: unknown keys are errors, types are strict."""
 
+    model_config = ConfigDict(extra="forbid", strict=True)
 
-def _line(lines: dict, path: tuple) -> int | None:
-    for n in range(len(path), -1, -1):
-        if path[:n] in lines:
-            return lines[path[:n]]
-    return None
-
-
-def _value_list(spec_path: Path, lines: dict, where: tuple, raw: Any) -> list[Any]:
-    """The values of one grid or zip parameter: a list, or ``{start, step, count}``."""
-    if isinstance(raw, list):
-        if not raw:
-            raise _err(spec_path, lines, where, "expected at least one value")
-        return raw
-    if isinstance(raw, dict):
-        if set(raw) != {"start", "step", "count"}:
-            raise _err(
-                spec_path,
-                lines,
-                where,
-                "expected a list of values or a sequence {start, step, count}, "
-                f"found the keys {sorted(raw)}",
+    @model_validator(mode="before")
+    @classmethod
+    def _mapping(cls, data: Any) -> Any:
+        if not isinstance(data, dict):
+            raise ValueError(
+                f"expected a mapping {{{', '.join(cls.model_fields)}}}, found {type(data).__name__}"
             )
-        count = raw["count"]
-        if not isinstance(count, int) or isinstance(count, bool) or count < 1:
-            raise _err(
-                spec_path, lines, (*where, "count"), f"expected a positive integer, found {count!r}"
-            )
-        start, step = raw["start"], raw["step"]
+        return data
+
+
+def _dotted_key(key: str) -> str:
+    if not all(p and p.strip() == p for p in key.split(".")):
+        raise ValueError(f"malformed key path {key!r}")
+    return key
+
+
+DottedKey = Annotated[str, AfterValidator(_dotted_key)]
+Text = Annotated[str, Field(min_length=1)]
+
+
+class ValueSequence(_SweepModel):
+    """The values of a grid or zip parameter as ``{start, step, count}``."""
+
+    start: Any = Field(description="first value: a number, or a local time 'YYYY-MM-DD HH:MM'")
+    step: Any = Field(description="added from one value to the next: a number, or a duration")
+    count: Annotated[int, Field(ge=1)] = Field(description="number of values")
+
+    @model_validator(mode="after")
+    def _kinds(self) -> ValueSequence:
+        self.values()
+        return self
+
+    def values(self) -> list[Any]:
+        """Return the sequence's values (local times as 'YYYY-MM-DD HH:MM')."""
+        start, step = self.start, self.step
         if _is_number(start) and _is_number(step):
-            digits = 12
-            return [round(start + i * step, digits) for i in range(count)]
+            return [round(start + i * step, 12) for i in range(self.count)]
         if isinstance(start, str | _dt.datetime | _dt.date) and isinstance(step, str):
             try:
                 t0 = pd.Timestamp(start)
                 dt = parse_duration(step)
             except (ValueError, TypeError) as exc:
-                raise _err(spec_path, lines, where, f"bad time sequence: {exc}") from None
+                raise ValueError(f"bad time sequence: {exc}") from None
             if pd.isna(t0) or t0.tzinfo is not None:
-                raise _err(
-                    spec_path,
-                    lines,
-                    (*where, "start"),
-                    f"expected a local time 'YYYY-MM-DD HH:MM', found {start!r}",
+                raise KeyedError(
+                    "start", f"expected a local time 'YYYY-MM-DD HH:MM', found {start!r}"
                 )
-            return [(t0 + i * dt).strftime("%Y-%m-%d %H:%M") for i in range(count)]
-        raise _err(
-            spec_path,
-            lines,
-            where,
+            return [(t0 + i * dt).strftime("%Y-%m-%d %H:%M") for i in range(self.count)]
+        raise ValueError(
             "a sequence needs numbers for start and step, or a local time "
-            f"'YYYY-MM-DD HH:MM' and a duration such as '1d'; found {start!r} and {step!r}",
+            f"'YYYY-MM-DD HH:MM' and a duration such as '1d'; found {start!r} and {step!r}"
         )
-    raise _err(
-        spec_path,
-        lines,
-        where,
+
+
+def _value_list(value: Any, handler: ValidatorFunctionWrapHandler) -> list[Any]:
+    """Validate the values of one grid or zip parameter: a list, or a sequence."""
+    if isinstance(value, list):
+        if not value:
+            raise ValueError("expected at least one value")
+        return value
+    if isinstance(value, dict):
+        return handler(value).values()
+    raise ValueError(
         "expected a list of values or a sequence {start, step, count}, "
-        f"found {type(raw).__name__} (a fixed value belongs in 'set:')",
+        f"found {type(value).__name__} (a fixed value belongs in 'set:')"
     )
 
 
-def _parse_block(spec_path: Path, lines: dict, name: str, raw: Any) -> dict[str, tuple[Param, ...]]:
-    if not isinstance(raw, dict) or not raw:
-        raise _err(
-            spec_path,
-            lines,
-            (name,),
-            "expected a non-empty mapping of dotted key paths to lists of values",
-        )
-    out = {}
-    for k, v in raw.items():
-        _check_key(spec_path, lines, (name, k), k)
-        vals = _value_list(spec_path, lines, (name, k), v)
-        out[k] = tuple(
-            Param(
-                k, x, _line(lines, (name, k, i)) if isinstance(v, list) else _line(lines, (name, k))
-            )
-            for i, x in enumerate(vals)
-        )
-    if name == "zip":
-        lengths = {k: len(v) for k, v in out.items()}
-        if len(set(lengths.values())) > 1:
-            raise _err(
-                spec_path,
-                lines,
-                (name,),
-                "zip lists must have the same length, found "
-                + ", ".join(f"{k}: {n}" for k, n in lengths.items()),
-            )
-    return out
+# validated as a ValueSequence (so its errors and key hints are a sequence's), held as
+# the list of values
+ValueList = Annotated[ValueSequence, WrapValidator(_value_list)]
+ValueBlock = Annotated[dict[DottedKey, ValueList], Field(min_length=1)]
 
 
-def _parse_cases(spec_path: Path, lines: dict, raw: Any) -> tuple[CaseDef, ...]:
-    if not isinstance(raw, list) or not raw:
-        raise _err(spec_path, lines, ("cases",), "expected a non-empty list of cases")
-    out, seen = [], {}
-    for i, c in enumerate(raw):
-        where = ("cases", i)
-        if not isinstance(c, dict):
-            raise _err(
-                spec_path,
-                lines,
-                where,
-                f"expected a mapping with id, label, tags, set; found {type(c).__name__}",
+class Distribution(_SweepModel):
+    """A random parameter's distribution: exactly one of its keys."""
+
+    uniform: list[Any] | None = Field(None, description="[lo, hi]: two finite numbers")
+    loguniform: list[Any] | None = Field(None, description="[lo, hi]: 0 < lo < hi")
+    integers: list[Any] | None = Field(None, description="[lo, hi]: integers, both included")
+    choice: list[Any] | None = Field(None, description="[values]: one of them")
+
+    @model_validator(mode="after")
+    def _one(self) -> Distribution:
+        given = [k for k in DISTRIBUTIONS if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "expected one of {uniform: [lo, hi]}, {loguniform: [lo, hi]}, "
+                f"{{integers: [lo, hi]}}, {{choice: [values]}}; found {sorted(given)}"
             )
-        for k in c:
-            if k not in CASE_KEYS:
-                raise _err(spec_path, lines, (*where, k), _unknown(str(k), CASE_KEYS))
-        label = c.get("label")
-        if label is not None and not isinstance(label, str):
-            raise _err(spec_path, lines, (*where, "label"), f"expected text, found {label!r}")
-        cid = c.get("id")
-        if cid is None:
-            if label is None:
-                raise _err(spec_path, lines, where, "a case needs an 'id' or a 'label'")
-            cid = _slug(label)
-        if not isinstance(cid, str) or not ID_PATTERN.match(cid) or len(cid) > MAX_ID_LENGTH:
-            raise _err(
-                spec_path,
-                lines,
-                (*where, "id"),
+        kind, args = self.kind, self.args
+        if kind == "choice":
+            if not args:
+                raise ValueError("choice expects a non-empty list of values")
+            return self
+        ok = (
+            len(args) == 2
+            and all(_is_number(a) and math.isfinite(a) for a in args)
+            and args[0] < args[1]
+        )
+        if kind == "integers":
+            ok = ok and all(isinstance(a, int) for a in args)
+        if kind == "loguniform":
+            ok = ok and args[0] > 0
+        if not ok:
+            need = {
+                "uniform": "two finite numbers lo < hi",
+                "loguniform": "two numbers 0 < lo < hi",
+                "integers": "two integers lo < hi (both included)",
+            }[kind]
+            raise ValueError(f"{kind} expects {need}, found {args!r}")
+        return self
+
+    @property
+    def kind(self) -> str:
+        """The distribution's name (one of :data:`DISTRIBUTIONS`)."""
+        return next(k for k in DISTRIBUTIONS if getattr(self, k) is not None)
+
+    @property
+    def args(self) -> list[Any]:
+        """The distribution's arguments ([lo, hi] or the values to choose from)."""
+        return cast(list[Any], getattr(self, self.kind))
+
+
+class RandomBlock(_SweepModel):
+    """``random:``: ``samples`` seeded draws of ``params``."""
+
+    samples: Annotated[int, Field(ge=1)] = Field(description="number of draws")
+    seed: Annotated[int, Field(ge=0)] = Field(
+        description="seed of numpy.random.default_rng (required: samples are reproducible)"
+    )
+    params: Annotated[dict[DottedKey, Distribution], Field(min_length=1)]
+
+
+class CaseEntry(_SweepModel):
+    """One entry of ``cases:``: an id or a label, free tags and the case's overrides."""
+
+    id: str | None = Field(None, description="names the case's folder (default: the label)")
+    label: str | None = None
+    tags: dict[str, Any] | None = Field(None, description="summary columns: name -> value")
+    set: dict[DottedKey, Any] | None = None
+
+    @field_validator("tags")
+    @classmethod
+    def _tags(cls, tags: dict[str, Any] | None) -> dict[str, Any] | None:
+        for t, v in (tags or {}).items():
+            if not TAG_PATTERN.match(t):
+                raise KeyedError((t,), f"a tag name is a word (letters, digits, _), found {t!r}")
+            if t in FIXED_COLUMNS:
+                raise KeyedError((t,), f"tag {t!r} would shadow the summary column of that name")
+            if isinstance(v, dict | list):
+                raise KeyedError((t,), f"a tag value is a number or text, found {v!r}")
+        return tags
+
+    @model_validator(mode="after")
+    def _id(self) -> CaseEntry:
+        if self.id is None and self.label is None:
+            raise ValueError("a case needs an 'id' or a 'label'")
+        cid = self.case_id
+        if not ID_PATTERN.match(cid) or len(cid) > MAX_ID_LENGTH:
+            raise KeyedError(
+                "id",
                 "a case id names its folder: letters, digits and . _ + = - (not first), "
                 f"at most {MAX_ID_LENGTH} characters; found {cid!r}",
             )
-        if cid.lower() in seen:
-            raise _err(
-                spec_path,
-                lines,
-                (*where, "id"),
-                f"case id {cid!r} repeats case {seen[cid.lower()]} (ids must differ, "
-                "also in letter case)",
+        return self
+
+    @property
+    def case_id(self) -> str:
+        """The id, or the label made safe for a folder name."""
+        return self.id if self.id is not None else _slug(cast(str, self.label))
+
+
+class ReferenceTable(_SweepModel):
+    """Published numbers shown beside ours: ``values[row][column]``."""
+
+    name: str = "reference"
+    values: dict[Any, dict[Any, float]]
+
+
+class PivotTable(_SweepModel):
+    """``pivot:``: table.md, ``metric`` by ``rows`` × ``columns``."""
+
+    rows: Text = Field(description="a summary column (tag or parameter)")
+    columns: Text = Field(description="a summary column (tag or parameter)")
+    metric: Text = Field(description="a column of summary.csv (a KPI)")
+    format: str = Field(".4g", description="Python number format")
+    title: str | None = None
+    reference: ReferenceTable | None = None
+
+    @field_validator("format")
+    @classmethod
+    def _format(cls, fmt: str) -> str:
+        try:
+            format(1.5, fmt)
+        except (ValueError, TypeError):
+            raise ValueError(f"expected a number format such as '.2f', found {fmt!r}") from None
+        return fmt
+
+
+class PlotAxes(_SweepModel):
+    """``plot:``: sweep.png, ``metric`` against ``x``, one line per value of ``lines``."""
+
+    x: Text
+    lines: Text | None = None
+    metric: Text | None = Field(None, description="default total_cost")
+
+
+class SweepFile(_SweepModel):
+    """The keys of a sweep file (docs/sweeps.md)."""
+
+    name: Text | None = Field(None, description="default: the file's name")
+    description: str = ""
+    base: Any = Field(description="the scenario to sweep: a file path or an inline mapping")
+    set: dict[DottedKey, Any] | None = Field(None, description="overrides of every case")
+    cases: Annotated[list[CaseEntry], Field(min_length=1)] | None = None
+    grid: ValueBlock | None = None
+    zip: ValueBlock | None = None
+    random: RandomBlock | None = None
+    chain: bool = False
+    pivot: PivotTable | None = None
+    plot: PlotAxes | None = Field(None, description="or false: no sweep.png")
+
+    @field_validator("base")
+    @classmethod
+    def _base(cls, b: Any) -> Any:
+        if not isinstance(b, str | dict):
+            raise ValueError(
+                f"expected a scenario file path or an inline scenario mapping, found {b!r}"
             )
-        seen[cid.lower()] = i
-        tags = c.get("tags") or {}
-        if not isinstance(tags, dict):
-            raise _err(spec_path, lines, (*where, "tags"), "expected a mapping of name: value")
-        for t, v in tags.items():
-            if not isinstance(t, str) or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", t):
-                raise _err(
-                    spec_path,
-                    lines,
-                    (*where, "tags", t),
-                    f"a tag name is a word (letters, digits, _), found {t!r}",
+        return b
+
+    @field_validator("plot", mode="before")
+    @classmethod
+    def _plot(cls, p: Any) -> Any:
+        if p is False:
+            return None
+        if p is not None and not isinstance(p, dict):
+            raise ValueError(f"expected a mapping {{x, lines, metric}} or false, found {p!r}")
+        return p
+
+    @field_validator("cases")
+    @classmethod
+    def _unique_ids(cls, cases: list[CaseEntry] | None) -> list[CaseEntry] | None:
+        seen: dict[str, int] = {}
+        for i, c in enumerate(cases or ()):
+            cid = c.case_id.lower()
+            if cid in seen:
+                raise KeyedError(
+                    (i, "id"),
+                    f"case id {c.case_id!r} repeats case {seen[cid]} (ids must differ, "
+                    "also in letter case)",
                 )
-            if t in FIXED_COLUMNS:
-                raise _err(
-                    spec_path,
-                    lines,
-                    (*where, "tags", t),
-                    f"tag {t!r} would shadow the summary column of that name",
+            seen[cid] = i
+        return cases
+
+    @field_validator("zip")
+    @classmethod
+    def _same_length(cls, block: dict[str, Any] | None) -> dict[str, Any] | None:
+        lengths = {k: len(v) for k, v in (block or {}).items()}
+        if len(set(lengths.values())) > 1:
+            raise ValueError(
+                "zip lists must have the same length, found "
+                + ", ".join(f"{k}: {n}" for k, n in lengths.items())
+            )
+        return block
+
+    @model_validator(mode="after")
+    def _one_place(self) -> SweepFile:
+        # a key belongs to one block: the product would otherwise be ambiguous
+        owner: dict[str, str] = {}
+        blocks: list[tuple[str, list[str]]] = [
+            ("grid", list(self.grid or {})),
+            ("zip", list(self.zip or {})),
+            ("random", list(self.random.params) if self.random else []),
+        ]
+        for block, keys in blocks:
+            for k in keys:
+                if k in owner:
+                    raise KeyedError(
+                        (block, k),
+                        f"key {k!r} is also swept in '{owner[k]}'; a key belongs to one block",
+                    )
+                owner[k] = block
+        for i, c in enumerate(self.cases or ()):
+            for k in c.set or {}:
+                if k in owner:
+                    raise KeyedError(
+                        ("cases", i, "set", k), f"key {k!r} is also swept in '{owner[k]}'"
+                    )
+        for k in self.set or {}:
+            if k in owner:
+                raise KeyedError(
+                    ("set", k),
+                    f"key {k!r} is also swept in '{owner[k]}'; a fixed value belongs in one place",
                 )
-            if isinstance(v, dict | list):
-                raise _err(
-                    spec_path,
-                    lines,
-                    (*where, "tags", t),
-                    f"a tag value is a number or text, found {v!r}",
-                )
-        sets = _params_mapping(spec_path, lines, (*where, "set"), c.get("set") or {})
-        out.append(
-            CaseDef(cid, label if label is not None else cid, dict(tags), sets, _line(lines, where))
-        )
-    return tuple(out)
+        varied = set(owner) | {k for c in self.cases or () for k in c.set or {}}
+        for i, c in enumerate(self.cases or ()):
+            for tag in c.tags or {}:
+                if tag in varied:
+                    raise KeyedError(
+                        ("cases", i, "tags", tag),
+                        f"tag {tag!r} has the name of a swept key: both would be the summary "
+                        "column of that name",
+                    )
+        return self
 
 
-def _parse_random(spec_path: Path, lines: dict, raw: Any) -> RandomSpec:
-    where = ("random",)
-    if not isinstance(raw, dict):
-        raise _err(spec_path, lines, where, "expected a mapping with samples, seed, params")
-    for k in raw:
-        if k not in RANDOM_KEYS:
-            raise _err(spec_path, lines, (*where, k), _unknown(str(k), RANDOM_KEYS))
-    n = raw.get("samples")
-    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
-        raise _err(
-            spec_path, lines, (*where, "samples"), f"expected a positive integer, found {n!r}"
-        )
-    seed = raw.get("seed")
-    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
-        raise _err(
-            spec_path,
-            lines,
-            (*where, "seed"),
-            f"expected a non-negative integer seed (required: samples are reproducible), "
-            f"found {seed!r}",
-        )
-    params = raw.get("params")
-    if not isinstance(params, dict) or not params:
-        raise _err(
-            spec_path,
-            lines,
-            (*where, "params"),
-            "expected a mapping of dotted key paths to {uniform|loguniform|integers: [lo, hi]} "
-            "or {choice: [values]}",
-        )
-    out: dict[str, tuple[str, Any]] = {}
-    line_of: dict[str, int | None] = {}
-    for k, d in params.items():
-        w = (*where, "params", k)
-        _check_key(spec_path, lines, w, k)
-        if not isinstance(d, dict) or len(d) != 1 or next(iter(d)) not in DISTRIBUTIONS:
-            raise _err(
-                spec_path,
-                lines,
-                w,
-                "expected one of {uniform: [lo, hi]}, {loguniform: [lo, hi]}, "
-                f"{{integers: [lo, hi]}}, {{choice: [values]}}; found {d!r}",
-            )
-        kind, args = next(iter(d.items()))
-        if kind == "choice":
-            if not isinstance(args, list) or not args:
-                raise _err(spec_path, lines, w, "choice expects a non-empty list of values")
-        else:
-            ok = (
-                isinstance(args, list)
-                and len(args) == 2
-                and all(_is_number(a) and math.isfinite(a) for a in args)
-                and args[0] < args[1]
-            )
-            if kind == "integers":
-                ok = ok and all(isinstance(a, int) for a in args)
-            if kind == "loguniform":
-                ok = ok and args[0] > 0
-            if not ok:
-                need = {
-                    "uniform": "two finite numbers lo < hi",
-                    "loguniform": "two numbers 0 < lo < hi",
-                    "integers": "two integers lo < hi (both included)",
-                }[kind]
-                raise _err(spec_path, lines, w, f"{kind} expects {need}, found {args!r}")
-        out[k] = (kind, args)
-        line_of[k] = _line(lines, w)
-    return RandomSpec(n, seed, out, line_of)
+# ------------------------------------------------------------------------ loading
+def _read_base(
+    b: str | dict[str, Any], path: Path, lines: dict[tuple, int], name: str
+) -> tuple[dict[str, Any], Path | None, str | None]:
+    """Return a sweep's base scenario: raw data, file and text.
 
-
-def _parse_pivot(spec_path: Path, lines: dict, raw: Any) -> PivotSpec:
-    where = ("pivot",)
-    if not isinstance(raw, dict):
-        raise _err(spec_path, lines, where, "expected a mapping with rows, columns, metric")
-    for k in raw:
-        if k not in PIVOT_KEYS:
-            raise _err(spec_path, lines, (*where, k), _unknown(str(k), PIVOT_KEYS))
-    for k in ("rows", "columns", "metric"):
-        if not isinstance(raw.get(k), str) or not raw[k]:
-            raise _err(
-                spec_path, lines, (*where, k), f"expected a column name, found {raw.get(k)!r}"
-            )
-    fmt = raw.get("format", ".4g")
+    The data's data paths are made absolute; file and text are None for an inline base.
+    """
+    folder = path.resolve().parent
+    if isinstance(b, dict):
+        base = copy.deepcopy(b)
+        base.setdefault("name", name)
+        resolve_data_paths(base, folder)
+        return base, None, None
+    base_file = (folder / b).resolve()
     try:
-        format(1.5, fmt)
-    except (ValueError, TypeError):
-        raise _err(
-            spec_path,
-            lines,
-            (*where, "format"),
-            f"expected a number format such as '.2f', found {fmt!r}",
+        raw, base_text = read_yaml(base_file)
+    except ScenarioError as exc:
+        raise SweepError(
+            f"base scenario {b!r}: {exc}", file=str(path), key="base", line=_line(lines, ("base",))
         ) from None
-    title = raw.get("title")
-    if title is not None and not isinstance(title, str):
-        raise _err(spec_path, lines, (*where, "title"), f"expected text, found {title!r}")
-    ref = None
-    if raw.get("reference") is not None:
-        r = raw["reference"]
-        w = (*where, "reference")
-        if not isinstance(r, dict) or set(r) - {"name", "values"} or "values" not in r:
-            raise _err(
-                spec_path, lines, w, "expected a mapping {name, values: {row: {column: number}}}"
-            )
-        values: dict[str, dict[str, float]] = {}
-        if not isinstance(r["values"], dict):
-            raise _err(spec_path, lines, (*w, "values"), "expected {row: {column: number}}")
-        for row, cols in r["values"].items():
-            if not isinstance(cols, dict) or not all(_is_number(v) for v in cols.values()):
-                raise _err(spec_path, lines, (*w, "values", row), "expected {column: number, ...}")
-            values[display(row)] = {display(c): float(v) for c, v in cols.items()}
-        ref = Reference(str(r.get("name", "reference")), values)
-    return PivotSpec(raw["rows"], raw["columns"], raw["metric"], fmt, title, ref)
-
-
-def _parse_plot(spec_path: Path, lines: dict, raw: Any) -> PlotSpec:
-    where = ("plot",)
     if not isinstance(raw, dict):
-        raise _err(spec_path, lines, where, "expected a mapping {x, lines, metric} or false")
-    for k in raw:
-        if k not in PLOT_KEYS:
-            raise _err(spec_path, lines, (*where, k), _unknown(str(k), PLOT_KEYS))
-    for k in PLOT_KEYS:
-        v = raw.get(k)
-        if v is not None and not (isinstance(v, str) and v):
-            raise _err(spec_path, lines, (*where, k), f"expected a column name, found {v!r}")
-    if not raw.get("x"):
-        raise _err(spec_path, lines, (*where, "x"), "required key is missing")
-    return PlotSpec(raw["x"], raw.get("metric") or "total_cost", raw.get("lines"))
+        raise SweepError(
+            f"base scenario {b!r} is not a mapping of scenario keys",
+            file=str(path),
+            key="base",
+            line=_line(lines, ("base",)),
+        )
+    base = copy.deepcopy(raw)
+    base.setdefault("name", base_file.stem)
+    resolve_data_paths(base, base_file.parent)
+    return base, base_file, base_text
 
 
 def load_sweep(path: str | Path) -> SweepSpec:
-    """Read and structurally validate a sweep file (cases are checked by
-    :func:`expand_cases`)."""
+    """Read and structurally validate a sweep file.
+
+    Its cases are checked by :func:`expand_cases`.
+    """
     path = Path(path)
     raw, text = read_yaml(path)
     lines = _line_index(text)
@@ -611,131 +645,80 @@ def load_sweep(path: str | Path) -> SweepSpec:
             f"expected a mapping of sweep keys at the top level, found {type(raw).__name__}",
             file=str(path),
         )
-    for k in raw:
-        if k not in TOP_KEYS:
-            raise _err(path, lines, (k,), _unknown(str(k), TOP_KEYS))
-    name = raw.get("name", path.stem)
-    if not isinstance(name, str) or not name:
-        raise _err(path, lines, ("name",), f"expected text, found {name!r}")
-    description = raw.get("description", "")
-    if not isinstance(description, str):
-        raise _err(path, lines, ("description",), f"expected text, found {description!r}")
+    try:
+        sf = SweepFile.model_validate(raw)
+    except ValidationError as exc:
+        e = validation_error(exc, file=str(path), lines=lines, model=SweepFile)
+        raise SweepError(e.message, file=e.file, key=e.key, line=e.line) from None
+    name = sf.name or path.stem
+    base, base_file, base_text = _read_base(sf.base, path, lines, name)
 
-    # base scenario: a file relative to the sweep file, or an inline mapping
-    if "base" not in raw:
-        raise _err(path, lines, ("base",), "required key is missing: the scenario to sweep")
-    b = raw["base"]
-    folder = path.resolve().parent
-    if isinstance(b, str):
-        base_file = (folder / b).resolve()
-        try:
-            base, base_text = read_yaml(base_file)
-        except ScenarioError as exc:
-            raise SweepError(
-                f"base scenario {b!r}: {exc}",
-                file=str(path),
-                key="base",
-                line=_line(lines, ("base",)),
-            ) from None
-        if not isinstance(base, dict):
-            raise SweepError(
-                f"base scenario {b!r} is not a mapping of scenario keys",
-                file=str(path),
-                key="base",
-                line=_line(lines, ("base",)),
+    def params(where: tuple, mapping: dict[str, Any] | None) -> tuple[Param, ...]:
+        return tuple(Param(k, v, _line(lines, (*where, k))) for k, v in (mapping or {}).items())
+
+    def block(which: str, values: dict[str, Any] | None) -> dict[str, tuple[Param, ...]] | None:
+        if values is None:
+            return None
+        out = {}
+        for k, vals in values.items():  # a ValueList: validated into the list of values
+            listed = isinstance(raw[which][k], list)  # else a sequence: the key's line
+            out[k] = tuple(
+                Param(k, x, _line(lines, (which, k, i) if listed else (which, k)))
+                for i, x in enumerate(cast(list[Any], vals))
             )
-        base = copy.deepcopy(base)
-        base.setdefault("name", base_file.stem)
-        resolve_data_paths(base, base_file.parent)
-    elif isinstance(b, dict):
-        base_file, base_text = None, None
-        base = copy.deepcopy(b)
-        base.setdefault("name", name)
-        resolve_data_paths(base, folder)
-    else:
-        raise _err(
-            path,
-            lines,
-            ("base",),
-            f"expected a scenario file path or an inline scenario mapping, found {b!r}",
+        return out
+
+    cases = None
+    if sf.cases is not None:
+        cases = tuple(
+            CaseDef(
+                c.case_id,
+                c.label if c.label is not None else c.case_id,
+                dict(c.tags or {}),
+                params(("cases", i, "set"), c.set),
+                _line(lines, ("cases", i)),
+            )
+            for i, c in enumerate(sf.cases)
         )
-
-    common = _params_mapping(path, lines, ("set",), raw.get("set") or {})
-    cases = _parse_cases(path, lines, raw["cases"]) if "cases" in raw else None
-    grid = _parse_block(path, lines, "grid", raw["grid"]) if "grid" in raw else None
-    zipped = _parse_block(path, lines, "zip", raw["zip"]) if "zip" in raw else None
-    rnd = _parse_random(path, lines, raw["random"]) if "random" in raw else None
-
-    # a key belongs to one block: the product would otherwise be ambiguous
-    owner: dict[str, str] = {}
-    blocks = [("grid", grid or {}), ("zip", zipped or {}), ("random", rnd.params if rnd else {})]
-    for block, keys in blocks:
-        for k in keys:
-            if k in owner:
-                raise _err(
-                    path,
-                    lines,
-                    (block, k),
-                    f"key {k!r} is also swept in '{owner[k]}'; a key belongs to one block",
-                )
-            owner[k] = block
-    for i, c in enumerate(cases or ()):
-        for p in c.set:
-            if p.key in owner:
-                raise _err(
-                    path,
-                    lines,
-                    ("cases", i, "set", p.key),
-                    f"key {p.key!r} is also swept in '{owner[p.key]}'",
-                )
-    for p in common:
-        if p.key in owner:
-            raise _err(
-                path,
-                lines,
-                ("set", p.key),
-                f"key {p.key!r} is also swept in '{owner[p.key]}'; a fixed value belongs "
-                "in one place",
-            )
-
-    varied = set(owner) | {p.key for c in cases or () for p in c.set}
-    for i, c in enumerate(cases or ()):
-        for tag in c.tags:
-            if tag in varied:
-                raise _err(
-                    path,
-                    lines,
-                    ("cases", i, "tags", tag),
-                    f"tag {tag!r} has the name of a swept key: both would be the summary "
-                    "column of that name",
-                )
-    chain = raw.get("chain", False)
-    if not isinstance(chain, bool):
-        raise _err(path, lines, ("chain",), f"expected true or false, found {chain!r}")
-    pivot = _parse_pivot(path, lines, raw["pivot"]) if raw.get("pivot") is not None else None
-    plot, plot_disabled = None, False
-    if "plot" in raw:
-        if raw["plot"] is False:
-            plot_disabled = True
-        else:
-            plot = _parse_plot(path, lines, raw["plot"])
+    rnd = None
+    if sf.random is not None:
+        rnd = RandomSpec(
+            sf.random.samples,
+            sf.random.seed,
+            {k: (d.kind, d.args) for k, d in sf.random.params.items()},
+            {k: _line(lines, ("random", "params", k)) for k in sf.random.params},
+        )
+    pivot = None
+    if sf.pivot is not None:
+        p, ref = sf.pivot, sf.pivot.reference
+        reference = None
+        if ref is not None:
+            values = {
+                display(row): {display(c): v for c, v in cols.items()}
+                for row, cols in ref.values.items()
+            }
+            reference = Reference(ref.name, values)
+        pivot = PivotSpec(p.rows, p.columns, p.metric, p.format, p.title, reference)
+    plot = None
+    if sf.plot is not None:
+        plot = PlotSpec(sf.plot.x, sf.plot.metric or "total_cost", sf.plot.lines)
     return SweepSpec(
         path=path,
         text=text,
         name=name,
-        description=description,
+        description=sf.description,
         base=base,
         base_file=base_file,
         base_text=base_text,
-        common=common,
+        common=params(("set",), sf.set),
         cases=cases,
-        grid=grid,
-        zip=zipped,
+        grid=block("grid", sf.grid),
+        zip=block("zip", sf.zip),
         random=rnd,
-        chain=chain,
+        chain=sf.chain,
         pivot=pivot,
         plot=plot,
-        plot_disabled=plot_disabled,
+        plot_disabled=raw.get("plot") is False,
         lines=lines,
     )
 
@@ -790,8 +773,10 @@ def _brief(v: Any) -> str:
 
 
 def _unique_ids(parts: list[tuple[str, tuple[Param, ...]]]) -> list[str]:
-    """Make generated ids unique and not too long: a colliding or long id gets a short
-    hash of its parameters."""
+    """Make generated ids unique and not too long.
+
+    A colliding or long id gets a short hash of its parameters.
+    """
     ids = []
     for pid, params in parts:
         if len(pid) > MAX_ID_LENGTH:
@@ -823,10 +808,13 @@ def _quiet(logger: str) -> Iterator[None]:
 
 
 def build_data(spec: SweepSpec, overrides: Sequence[Param], *, case_id: str) -> dict[str, Any]:
-    """The raw scenario data of a case (base + ``set:`` + ``overrides``, paths made
-    absolute), not yet validated: what :func:`build_scenario` validates and what a worker
-    validates again (so the worker's scenario is the owner's, whatever the YAML dump of a
-    resolved scenario would round-trip to)."""
+    """Return the raw scenario data of a case, not yet validated.
+
+    That is base + ``set:`` + ``overrides``, data paths made absolute: what
+    :func:`build_scenario` validates and what a worker validates again (so the worker's
+    scenario is the owner's, whatever the YAML dump of a resolved scenario would
+    round-trip to).
+    """
     data = copy.deepcopy(spec.base)
     applied = [*spec.common, *overrides]
     for p in applied:
@@ -844,8 +832,11 @@ def build_data(spec: SweepSpec, overrides: Sequence[Param], *, case_id: str) -> 
 
 
 def build_scenario(spec: SweepSpec, overrides: Sequence[Param], *, case_id: str) -> Scenario:
-    """Base + ``set:`` + ``overrides``, validated; errors name the case and point at the
-    sweep file's line when an override is at fault, else at the base scenario."""
+    """Return base + ``set:`` + ``overrides``, validated.
+
+    Errors name the case and point at the sweep file's line when an override is at
+    fault, else at the base scenario.
+    """
     data = build_data(spec, overrides, case_id=case_id)
     applied = [*spec.common, *overrides]
     file = str(spec.base_file) if spec.base_file else str(spec.path)
@@ -869,7 +860,7 @@ def build_scenario(spec: SweepSpec, overrides: Sequence[Param], *, case_id: str)
 
 
 def _culprit(key: str | None, applied: Sequence[Param]) -> Param | None:
-    """The override that an error at ``key`` is about (the last one that set it)."""
+    """Return the override that an error at ``key`` is about (the last one that set it)."""
     if key is None:
         return None
     for p in reversed(applied):
@@ -900,9 +891,8 @@ def expand_cases(spec: SweepSpec, *, check_data: bool = True, max_errors: int = 
 
     raw = []
     for combo in combos:
-        params = tuple(p for part in combo for p in part.params)
         pid = "__".join(part.id for part in combo) or "base"
-        raw.append((pid, params))
+        raw.append((pid, tuple(p for part in combo for p in part.params)))
     ids = _unique_ids(raw)  # user ids (checked unique) come out as they are
 
     if check_data:

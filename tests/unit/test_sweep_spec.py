@@ -210,6 +210,18 @@ def test_every_invalid_case_is_listed(tmp_path):
     assert [x.key for x in e.errors] == ["battery.soc_initial"] * 3
 
 
+def test_every_structural_problem_of_a_sweep_file_is_listed(tmp_path):
+    p = sweep_file(tmp_path, "chain: 1\ngrid: {pv.rated_kw: []}\nplot: {x: a, colour: red}\n")
+    with pytest.raises(SweepError) as info:
+        load_sweep(p)
+    first, *more = str(info.value).splitlines()
+    assert first == f"{p}:3, key 'grid.pv.rated_kw': expected at least one value"
+    assert more == [
+        f"  also: {p}:2, key 'chain': Input should be a valid boolean (found 1)",
+        f"  also: {p}:4, key 'plot.colour': unknown key Expected one of: x, lines, metric",
+    ]
+
+
 def test_a_case_with_two_problems_names_the_first_and_counts_the_other(tmp_path):
     e = error_of(tmp_path, "cases: [{id: x, set: {pv.rated_kw: -1.0, cop: 1}}]\n")
     assert "case 'x'" in str(e) and "(and 1 more problem)" in str(e)
@@ -260,11 +272,30 @@ def test_an_error_of_the_base_names_the_base_file(tmp_path):
         ),
         (
             "random: {samples: 3, seed: 1, params: {pv.rated_kw: {normal: [0, 1]}}}\n",
-            "expected one of",
+            "Expected one of: uniform, loguniform, integers, choice",
+            "random.params.pv.rated_kw.normal",
+        ),
+        (
+            "random: {samples: 3, seed: 1, params: {pv.rated_kw: {}}}\n",
+            "expected one of {uniform: [lo, hi]}",
             "random.params.pv.rated_kw",
         ),
-        ("chain: yes please\n", "true or false", "chain"),
-        ("pivot: {rows: a, columns: b}\n", "expected a column name", "pivot.metric"),
+        ("chain: yes please\n", "valid boolean", "chain"),
+        ("pivot: {rows: a, columns: b}\n", "required key is missing", "pivot.metric"),
+        ("pivot: {rows: a, columns: b, metric: c, titel: T}\n", "mean 'title'", "pivot.titel"),
+        (
+            "grid: {pv.rated_kw: {start: 1, step: 1, cout: 3}}\n",
+            "did you mean 'count'",  # in the second line; the first: count is missing
+            "grid.pv.rated_kw.count",
+        ),
+        (
+            "zip: {time.start: {start: '2026-07-14 15:00+02:00', step: 1d, count: 3}}\n",
+            "expected a local time",
+            "zip.time.start.start",
+        ),
+        ("cases: [5]\n", "expected a mapping {id, label, tags, set}, found int", "cases.0"),
+        ("cases: []\n", "at least 1 item", "cases"),
+        ("plot: true\n", "expected a mapping {x, lines, metric} or false", "plot"),
         (
             "pivot: {rows: a, columns: b, metric: c, format: '%z'}\n",
             "number format",
@@ -291,6 +322,10 @@ def test_missing_base_and_unreadable_base(tmp_path):
     p.write_text("grid: {pv.rated_kw: [1.0]}\n", encoding="utf-8")
     with pytest.raises(SweepError, match="required key is missing"):
         load_sweep(p)
+    p.write_text("base: 5\n", encoding="utf-8")
+    with pytest.raises(SweepError, match="expected a scenario file path or an inline") as info:
+        load_sweep(p)
+    assert info.value.key == "base" and info.value.line == 1
     p.write_text("base: nope.yaml\n", encoding="utf-8")
     with pytest.raises(SweepError) as info:
         load_sweep(p)
