@@ -30,7 +30,7 @@ class Estimator(Protocol):
     """Turns a step's measurement into the model's initial state (node temperatures)."""
 
     def estimate(self, data: StepData) -> np.ndarray:
-        """The model's node temperatures at the start of the step [°C]."""
+        """Return the model's node temperatures at the start of the step [°C]."""
         ...
 
     def applied(self, control: Control, data: StepData) -> None:
@@ -38,7 +38,7 @@ class Estimator(Protocol):
         ...
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the estimator carries to the next step, as arrays."""
+        """Return what the estimator carries to the next step, as arrays."""
         ...
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
@@ -50,7 +50,7 @@ class FullStateEstimator:
     """The plant measures every node of the model: the estimate is the measurement."""
 
     def estimate(self, data: StepData) -> np.ndarray:
-        """The measured node temperatures [°C]."""
+        """Return the measured node temperatures [°C]."""
         nodes = data.measurement.node_temps_c
         if nodes is None:
             raise ValueError(
@@ -109,8 +109,10 @@ class KalmanFilter:
         self._pending: tuple[np.ndarray, np.ndarray] | None = None
 
     def estimate(self, data: StepData) -> np.ndarray:
-        """Correct the prediction with the measured room temperatures (the first call
-        starts from the initial estimate)."""
+        """Correct the prediction with the measured room temperatures.
+
+        The first call starts from the initial estimate.
+        """
         th = self.st.thermal
         y = np.asarray(data.measurement.room_temps_c, dtype=float)
         if self.x is None:
@@ -135,8 +137,10 @@ class KalmanFilter:
         return self.x.copy()
 
     def applied(self, control: Control, data: StepData) -> None:
-        """Predict the next step from the estimate, the control and the forecast
-        disturbance of the step (row 0 of the window)."""
+        """Predict the next step from the estimate, the control and the disturbance.
+
+        The disturbance is the step's forecast (row 0 of the window).
+        """
         if self.x is None:
             raise RuntimeError("KalmanFilter.applied called before estimate()")
         th = self.st.thermal
@@ -148,7 +152,7 @@ class KalmanFilter:
         self._pending = (x_next, p_next)
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """The estimate, its covariance and the pending prediction."""
+        """Return the estimate, its covariance and the pending prediction."""
         if self.x is None:
             return {}
         out = {"x": self.x.copy(), "p": self.p.copy()}

@@ -1,4 +1,9 @@
-"""The closed loop: ``data = loop.forecast(); u = controller.step(data); y = plant.step(u, truth)``."""
+"""The closed loop: ``data = loop.forecast()``, ``controller.step(data)``, ``plant.step(u, truth)``.
+
+Read as the control engineer's sentence: the loop hands the controller the plant's
+measurement and the forecast of the window, applies the controller's control to the
+plant under the true disturbances, and records what the meters saw.
+"""
 
 from __future__ import annotations
 
@@ -22,7 +27,7 @@ log = logging.getLogger(__name__)
 
 
 def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
-    """The building's discretised RC network."""
+    """Return the building's discretised RC network."""
     b = scenario.building
     cont = rc_network.continuous_model(
         capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in b.nodes.items()},
@@ -36,7 +41,7 @@ def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
 
 
 def structure_of(scenario: Scenario) -> Structure:
-    """The building, its equipment and the controller's window, from a scenario."""
+    """Return the building, its equipment and the controller's window of a scenario."""
     b = scenario.building
     return Structure(
         thermal=thermal_model(scenario),
@@ -101,7 +106,9 @@ class ClosedLoop:
         perfect = scenario.controller.forecast == "perfect"
         self.told = self.profiles.truth if perfect else self.profiles.forecast
         self.plant: Plant = (
-            plant if plant is not None else make_plant(scenario, self.structure, scenario.plant.kind)
+            plant
+            if plant is not None
+            else make_plant(scenario, self.structure, scenario.plant.kind)
         )
         self.controller: Controller = (
             controller
@@ -118,13 +125,13 @@ class ClosedLoop:
         self.billing_period = billing_periods(self.profiles.index, scenario.tariff.billing_period)
 
     def window(self) -> int:
-        """Steps in the current prediction window."""
+        """Return the number of steps in the current prediction window."""
         if self.scenario.controller.horizon_mode == "shrinking":
             return self.n_steps - self.k
         return self.scenario.horizon_steps
 
     def forecast(self) -> StepData:
-        """The controller's view at the current step: the measurement and the forecast."""
+        """Return the controller's view at the current step: measurement and forecast."""
         k, w, p = self.k, self.window(), self.profiles
         sl = slice(k, k + w)
         fc = self.told.iloc[sl]
@@ -215,7 +222,8 @@ class ClosedLoop:
     def run(self, on_step: Callable[[StepRecord], None] | None = None) -> Measurement:
         """Run to the end; ``on_step`` receives every step's record as it happens.
 
-        Returns the plant's measurement after the last step."""
+        Returns the plant's measurement after the last step.
+        """
         while self.k < self.n_steps:
             rec = self.advance()
             if on_step is not None:
@@ -224,7 +232,7 @@ class ClosedLoop:
 
 
 def _measurement_arrays(m: Measurement):
-    """A measurement's fields as (name, array) pairs (those that are not None)."""
+    """Yield a measurement's fields as (name, array) pairs (those that are not None)."""
     yield "room_temps_c", np.asarray(m.room_temps_c, dtype=float)
     if m.soc is not None:
         yield "soc", np.asarray(m.soc)
@@ -235,7 +243,7 @@ def _measurement_arrays(m: Measurement):
 
 
 def _measurement_of(saved: dict[str, np.ndarray]) -> Measurement:
-    """The measurement of :func:`_measurement_arrays`."""
+    """Rebuild the measurement of :func:`_measurement_arrays`."""
     meter = saved.get("meter")
     return Measurement(
         room_temps_c=np.array(saved["room_temps_c"], dtype=float),
@@ -255,8 +263,11 @@ _DIST_FIELDS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "p
 
 
 def billing_periods(index, billing_period: str) -> np.ndarray:
-    """Billing window of each step: 0 for the whole run ("run"), or year·12 + month of
-    the step's local start time ("month")."""
+    """Return the billing window of each step.
+
+    0 for the whole run ("run"), or year·12 + month of the step's local start time
+    ("month").
+    """
     if billing_period == "run":
         return np.zeros(len(index), dtype=int)
     if billing_period == "month":

@@ -70,7 +70,7 @@ class Structure:
         return len(self.thermal.zone_names)
 
     def with_horizon(self, horizon_steps: int) -> Structure:
-        """The same structure with a window of ``horizon_steps`` steps."""
+        """Return the same structure with a window of ``horizon_steps`` steps."""
         return replace(self, horizon_steps=horizon_steps)
 
 
@@ -115,7 +115,7 @@ class Disturbance:
     pv_kw: float
 
     def thermal(self) -> np.ndarray:
-        """d = [T_out °C, I_sol W/m², Q_int W], the RC network's disturbance vector."""
+        """D = [T_out °C, I_sol W/m², Q_int W], the RC network's disturbance vector."""
         return np.array([self.outdoor_temp_c, self.solar_w_m2, self.internal_gain_w])
 
 
@@ -158,8 +158,9 @@ class Measurement:
 
 @dataclass(frozen=True)
 class StepData:
-    """Everything a controller is given at a step: the measurement and the forecast of
-    the window.
+    """Everything a controller is given at a step.
+
+    That is the measurement and the forecast of the window.
 
     Row k of the W-long arrays is step t+k. Row k of ``temp_min_c``/``temp_max_c`` is the
     band on the predicted room temperature at step t+k+1 (NaN = no limit).
@@ -219,28 +220,29 @@ class Plan:
     objective: float
 
     def shifted(self, by: int = 1) -> Plan:
-        """The plan shifted forward by ``by`` steps, the tail held at its last values."""
+        """Return the plan shifted forward by ``by`` steps, the tail held at its last values."""
 
         def sh(a: np.ndarray) -> np.ndarray:
             return np.concatenate([a[by:], np.repeat(a[-1:], by, axis=0)], axis=0)
 
-        return Plan(*(sh(getattr(self, f)) for f in PLAN_FIELDS), objective=float("nan"))
+        return replace(
+            self, **{f: sh(getattr(self, f)) for f in PLAN_FIELDS}, objective=float("nan")
+        )
 
     def trimmed(self, horizon: int) -> Plan:
-        """The plan's first ``horizon`` steps (a shrinking window)."""
+        """Return the plan's first ``horizon`` steps (a shrinking window)."""
         w = len(self.battery_power_kw)
         if w == horizon:
             return self
         if w < horizon:
             raise ValueError("a plan cannot be lengthened")
         states = {"temps_c", "soc", "slack_k"}
-        return Plan(
-            *(getattr(self, f)[: horizon + (f in states)] for f in PLAN_FIELDS),
-            objective=self.objective,
+        return replace(
+            self, **{f: getattr(self, f)[: horizon + (f in states)] for f in PLAN_FIELDS}
         )
 
     def first_control(self) -> Control:
-        """The control of the plan's first step."""
+        """Return the control of the plan's first step."""
         return Control(self.flow_kg_s[0].copy(), float(self.battery_power_kw[0]))
 
 

@@ -122,15 +122,14 @@ class AirHandler:
         if isinstance(flow_kg_s, np.ndarray):
             return flow_kg_s * (self.supply_air_temp_c - room_temp_c)
         return [
-            flow_kg_s[z] * (self.supply_air_temp_c[z] - room_temp_c[z])
-            for z in range(self.n_zones)
+            flow_kg_s[z] * (self.supply_air_temp_c[z] - room_temp_c[z]) for z in range(self.n_zones)
         ]
 
     # ------------------------------------------------ first-order Taylor expansions
     def room_input_tangent(
         self, flow_kg_s: np.ndarray, room_temp_c: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """v ≈ dv_du ∘ u + dv_dy ∘ y + offset around (u0, y0) = (flow_kg_s, room_temp_c).
+        """V ≈ dv_du ∘ u + dv_dy ∘ y + offset around (u0, y0) = (flow_kg_s, room_temp_c).
 
         Returns
         -------
@@ -155,8 +154,9 @@ class AirHandler:
     def chiller_tangent(
         self, flow_kg_s: np.ndarray, room_temp_c: np.ndarray, outdoor_temp_c: float
     ) -> tuple[float, np.ndarray, np.ndarray, float]:
-        """Chiller power ≈ c + Σ_z (c_u,z u_z + c_y,z y_z) + c_out T_out around
-        (u0, y0, T_out0).
+        """Expand the chiller power to first order around (u0, y0, T_out0).
+
+        P_c ≈ c + Σ_z (c_u,z u_z + c_y,z y_z) + c_out T_out.
 
         Returns
         -------
@@ -177,18 +177,21 @@ class AirHandler:
         )
 
     def scaled_flows(self, flow_kg_s: np.ndarray, scale: float) -> np.ndarray:
-        """The flows moved from the minimum towards ``flow_kg_s`` by ``scale`` ∈ [0, 1]."""
+        """Move the flows from the minimum towards ``flow_kg_s`` by ``scale`` ∈ [0, 1]."""
         return self.flow_min_kg_s + scale * (flow_kg_s - self.flow_min_kg_s)
 
     def parameters(self) -> dict[str, Any]:
-        """The parameters as plain data (lists for the per-zone arrays)."""
-        return {
-            k: v.tolist() if isinstance(v, np.ndarray) else v for k, v in self.__dict__.items()
-        }
+        """Return the parameters as plain data (lists for the per-zone arrays)."""
+        return {k: v.tolist() if isinstance(v, np.ndarray) else v for k, v in self.__dict__.items()}
 
     @classmethod
-    def of_zones(cls, zones: Sequence[Any], **plant: float) -> AirHandler:
-        """From per-zone settings (objects with the attributes :attr:`ZONE_KEYS`) and the
-        plant-wide ``cp_air_j_per_kg_k``, ``cop``, ``return_ratio``, ``power_max_kw``."""
-        per_zone = {k: np.array([getattr(z, k) for z in zones], dtype=float) for k in cls.ZONE_KEYS}
+    def of_zones(cls, zones: Sequence[Any], **plant: Any) -> AirHandler:
+        """Build the air handlers of the given zones.
+
+        ``zones`` are per-zone settings (objects with the attributes :attr:`ZONE_KEYS`);
+        ``plant`` holds ``cp_air_j_per_kg_k``, ``cop``, ``return_ratio``, ``power_max_kw``.
+        """
+        per_zone: dict[str, Any] = {
+            k: np.array([getattr(z, k) for z in zones], dtype=float) for k in cls.ZONE_KEYS
+        }
         return cls(**per_zone, **plant)

@@ -105,12 +105,12 @@ class Battery(BaseModel):
         raise NotImplementedError
 
     def charge_limit_kw(self, soc: float, dt_h: float) -> float:
-        """The highest charge power of a step that keeps SOC⁺ ≤ E⁺ [kW]."""
+        """Return the highest charge power of a step that keeps SOC⁺ ≤ E⁺ [kW]."""
         room_kwh = max(0.0, self.soc_max - (1.0 - self.decay_per_step) * soc) * self.capacity_kwh
         return float(min(self.charge_max_kw, room_kwh / (self.stored_per_charged() * dt_h)))
 
     def discharge_limit_kw(self, soc: float, dt_h: float) -> float:
-        """The highest discharge power of a step that keeps SOC⁺ ≥ E⁻ [kW]."""
+        """Return the highest discharge power of a step that keeps SOC⁺ ≥ E⁻ [kW]."""
         stored_kwh = max(0.0, (1.0 - self.decay_per_step) * soc - self.soc_min) * self.capacity_kwh
         return float(min(self.discharge_max_kw, self.deliverable_kw(stored_kwh, dt_h)))
 
@@ -119,8 +119,7 @@ class Battery(BaseModel):
         raise NotImplementedError
 
     def deliverable_kw(self, stored_kwh: float, dt_h: float) -> float:
-        """Power that discharges ``stored_kwh`` of stored energy in a step of ``dt_h``
-        hours [kW]."""
+        """Return the power that discharges ``stored_kwh`` in a step of ``dt_h`` hours [kW]."""
         raise NotImplementedError
 
     # ---------------------------------------------------------------- MPC model
@@ -162,8 +161,10 @@ class Battery(BaseModel):
         raise NotImplementedError
 
     def start_values(self, net_power_kw: np.ndarray) -> dict[str, np.ndarray]:
-        """Values of the power variables for net powers ``net_power_kw`` [kW], within
-        their bounds."""
+        """Return the power variables' values for net powers ``net_power_kw`` [kW].
+
+        Each value lies within its variable's bounds.
+        """
         raise NotImplementedError
 
     def net_power_kw(self, values: dict[str, np.ndarray]) -> np.ndarray:
@@ -192,7 +193,7 @@ class PaperBattery(Battery):
         return self.efficiency
 
     def deliverable_kw(self, stored_kwh: float, dt_h: float) -> float:
-        """stored / (ρ τ) [kW] (the paper's ρ also divides what a discharge delivers)."""
+        """Return stored / (ρ τ) [kW]: the paper's ρ also divides what a discharge delivers."""
         return stored_kwh / (self.efficiency * dt_h)
 
     def _add_power(self, mdl: Any) -> None:

@@ -54,7 +54,7 @@ def register_controller(kind: str, factory: ControllerFactory) -> None:
 
 
 def make_controller(scenario: Scenario, structure: Structure, solver: Any = None) -> Controller:
-    """The controller that ``controller.kind`` names.
+    """Build the controller that ``controller.kind`` names.
 
     Parameters
     ----------
@@ -71,7 +71,9 @@ def make_controller(scenario: Scenario, structure: Structure, solver: Any = None
     try:
         factory = CONTROLLERS[kind]
     except KeyError:
-        raise ValueError(f"unknown controller kind {kind!r}; known: {sorted(CONTROLLERS)}") from None
+        raise ValueError(
+            f"unknown controller kind {kind!r}; known: {sorted(CONTROLLERS)}"
+        ) from None
     if isinstance(factory, str):
         module, _, name = factory.partition(":")
         factory = CONTROLLERS[kind] = getattr(import_module(module), name)
@@ -79,9 +81,12 @@ def make_controller(scenario: Scenario, structure: Structure, solver: Any = None
 
 
 def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
-    """The structure an MPC predicts with: the plant's, with the entries of A, B and E
-    below ``controller.prune_below`` of their reference left out (the plant keeps the
-    exact model; see :func:`hvacsim.physics.rc_network.pruned`)."""
+    """Return the structure an MPC predicts with.
+
+    It is the plant's, with the entries of A, B and E below ``controller.prune_below`` of
+    their reference left out (the plant keeps the exact model; see
+    :func:`hvacsim.physics.rc_network.pruned`).
+    """
     tol = scenario.controller.prune_below
     if tol == 0:
         return structure
@@ -96,7 +101,7 @@ def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
 
 
 def make_estimator(scenario: Scenario, structure: Structure) -> Estimator:
-    """The estimator of ``controller.estimator`` on the controller's model."""
+    """Build the estimator of ``controller.estimator`` on the controller's model."""
     from hvacsim.estimators import FullStateEstimator, KalmanFilter
 
     cfg = scenario.controller.estimator

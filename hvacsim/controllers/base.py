@@ -13,8 +13,9 @@ __all__ = ["Controller"]
 
 @runtime_checkable
 class Controller(Protocol):
-    """Maps a step's data (measurement, forecast of the window, prices, comfort bands)
-    to the step's control.
+    """Maps a step's data to the step's control.
+
+    The data are the measurement, the forecast of the window, prices and comfort bands.
 
     A controller reads nothing but its :class:`~hvacsim.system.StepData` at each step
     (and what it was configured with). Whatever it carries from one step to the next (a
@@ -24,11 +25,11 @@ class Controller(Protocol):
     """
 
     def step(self, data: StepData) -> Decision:
-        """The decision of the step that ``data`` describes."""
+        """Decide the step that ``data`` describes."""
         ...
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the controller carries to the next step, as arrays."""
+        """Return what the controller carries to the next step, as arrays."""
         ...
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:

@@ -85,16 +85,21 @@ class LinearMPC(RecedingHorizonMPC):
         return self._models[horizon]
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the controller carries to the next step: the plan it follows and the
-        operating point's outdoor temperature, once resolved (see :meth:`restore`)."""
+        """Return what the controller carries to the next step.
+
+        That is the plan it follows and the operating point's outdoor temperature, once
+        resolved (see :meth:`restore`).
+        """
         out = self._checkpoint_plan()
         if self.linearised is not None:
             out["outdoor_temp_c"] = np.asarray(self.linearised.point.outdoor_temp_c)
         return out
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
-        """Continue from a :meth:`checkpoint` (a resumed run): the same plan to warm-start
-        from and the same operating point as the interrupted run."""
+        """Continue from a :meth:`checkpoint` (a resumed run).
+
+        The plan to warm-start from and the operating point are the interrupted run's.
+        """
         self._restore_plan(saved)
         if "outdoor_temp_c" in saved:
             self._outdoor_temp_c = float(saved["outdoor_temp_c"])
@@ -113,8 +118,10 @@ class LinearMPC(RecedingHorizonMPC):
 
 
 def operating_flow_kg_s(scenario: Scenario, structure: Structure) -> np.ndarray:
-    """u0 of each zone [kg/s]: the configured flow, or the middle of the zone's range; a
-    :class:`~hvacsim.errors.ScenarioError` if a configured flow is outside a zone's range."""
+    """Return u0 of each zone [kg/s]: the configured flow, or the middle of the range.
+
+    A configured flow outside a zone's range is a :class:`~hvacsim.errors.ScenarioError`.
+    """
     u0 = scenario.controller.linearisation.flow_kg_s
     lo, hi = structure.air_handler.flow_min_kg_s, structure.air_handler.flow_max_kg_s
     if u0 is None:
@@ -142,8 +149,10 @@ def operating_room_temp_c(scenario: Scenario, structure: Structure) -> np.ndarra
 def make_linear_mpc(
     scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
 ) -> LinearMPC:
-    """The linear MPC of a scenario, predicting with :func:`prediction_structure`.
-    ``solver`` replaces the configured one (tests)."""
+    """Build the linear MPC of a scenario, predicting with :func:`prediction_structure`.
+
+    ``solver`` replaces the configured one (tests).
+    """
     from hvacsim.controllers import make_estimator, prediction_structure
 
     cfg = scenario.controller

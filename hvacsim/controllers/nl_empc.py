@@ -28,9 +28,12 @@ log = logging.getLogger(__name__)
 
 
 def safe_rule(st: Structure, data: StepData) -> Control:
-    """The rule used when no plan is at hand: battery idle; in each zone whose measured
-    room is above the next step's upper comfort limit, full flow, otherwise minimum flow;
-    flows scaled down together if the forecast HVAC power would exceed its maximum."""
+    """Return the control of the rule used when no plan is at hand.
+
+    Battery idle; in each zone whose measured room is above the next step's upper comfort
+    limit, full flow, otherwise minimum flow; flows scaled down together if the forecast
+    HVAC power would exceed its maximum.
+    """
     ahu = st.air_handler
     rooms = data.measurement.room_temps_c
     hot = ~np.isnan(data.temp_max_c[0]) & (rooms > np.nan_to_num(data.temp_max_c[0], nan=np.inf))
@@ -48,8 +51,11 @@ def safe_rule(st: Structure, data: StepData) -> Control:
 
 
 class RecedingHorizonMPC:
-    """What the NL-EMPC and the linear MPC share: the plan followed, its warm-start
-    guess, its checkpoint and a step's decision with its fallbacks."""
+    """What the NL-EMPC and the linear MPC share.
+
+    The plan followed, its warm-start guess, the estimator, the checkpoint and a step's
+    decision with its fallbacks.
+    """
 
     def __init__(
         self,
@@ -66,7 +72,7 @@ class RecedingHorizonMPC:
         self._previous: Plan | None = None  # last plan actually followed
 
     def _guess(self, horizon: int) -> Plan | None:
-        """The previous plan shifted by one step and fitted to ``horizon`` (warm start)."""
+        """Return the previous plan shifted by one step and fitted to ``horizon``."""
         if self.warm_start and self._previous is not None:
             return self._previous.shifted(1).trimmed(horizon)
         return None
@@ -87,7 +93,11 @@ class RecedingHorizonMPC:
                 objective=float(saved["plan.objective"]),
             )
         self.estimator.restore(
-            {k.removeprefix("estimator."): v for k, v in saved.items() if k.startswith("estimator.")}
+            {
+                k.removeprefix("estimator."): v
+                for k, v in saved.items()
+                if k.startswith("estimator.")
+            }
         )
 
     def _decide(
@@ -98,10 +108,15 @@ class RecedingHorizonMPC:
         data: StepData,
         powers: mpc_model.PlanPowers = mpc_model.nl_plan_powers,
     ) -> Decision:
-        """The step's decision from a solve begun at ``t0``: the plan's first control if
-        the solve is usable, otherwise the shifted previous plan or the safe rule.
-        ``powers``: the model's fan, chiller and HVAC power of a solution."""
+        """Decide the step from a solve begun at ``t0``.
+
+        The plan's first control if the solve is usable, otherwise the shifted previous
+        plan or the safe rule. ``powers``: the model's fan, chiller and HVAC power of a
+        solution.
+        """
         if result.usable:
+            if result.values is None or result.objective is None:
+                raise RuntimeError(f"a solve ended {result.status} without a solution")
             plan = mpc_model.plan_from_values(st, result.values, result.objective, powers)
             self._previous = plan
             control = plan.first_control()
@@ -142,8 +157,11 @@ class NLEMPC(RecedingHorizonMPC):
         return self._models[horizon]
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the controller carries to the next step: the plan it follows and, for
-        the warm start, the last solve's multipliers (arrays; see :meth:`restore`)."""
+        """Return what the controller carries to the next step.
+
+        That is the plan it follows, the estimator's state and, for the warm start, the
+        last solve's multipliers (arrays; see :meth:`restore`).
+        """
         out = self._checkpoint_plan()
         if self._models:
             ((horizon, (_, mdl)),) = self._models.items()
@@ -176,9 +194,13 @@ class NLEMPC(RecedingHorizonMPC):
         return self._decide(t0, st, result, data)
 
 
-def make_nl_empc(scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None) -> NLEMPC:
-    """The NL-EMPC of a scenario, predicting with :func:`prediction_structure`; ``solver``
-    replaces the configured one (tests)."""
+def make_nl_empc(
+    scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
+) -> NLEMPC:
+    """Build the NL-EMPC of a scenario, predicting with :func:`prediction_structure`.
+
+    ``solver`` replaces the configured one (tests).
+    """
     from hvacsim.controllers import make_estimator, prediction_structure
 
     cfg = scenario.controller

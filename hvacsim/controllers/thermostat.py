@@ -56,8 +56,11 @@ class ThermostatLaw:
 def limit_hvac_power(
     ahu: AirHandler, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float
 ) -> np.ndarray:
-    """The flows [kg/s] scaled down together towards u_min until P_H ≤ P_H,max (at the
-    given room and outdoor temperatures [°C]); unchanged if they already respect it."""
+    """Scale the flows [kg/s] down together towards u_min until P_H ≤ P_H,max.
+
+    The power is taken at the given room and outdoor temperatures [°C]; flows that
+    already respect the limit are returned unchanged.
+    """
 
     def excess(scale: float) -> float:
         flows = ahu.scaled_flows(flow_kg_s, scale)
@@ -77,7 +80,7 @@ def pi_flow(
     rooms_c: np.ndarray,
     integral_k_s: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The PI law of one occupied step, before the power limit.
+    """Apply the PI law of one occupied step, before the power limit.
 
     rooms_c: measured room temperature of each zone [°C]; integral_k_s: the error
     integrated so far [K·s]. Returns the unclipped flow [kg/s], the clipped flow [kg/s]
@@ -142,7 +145,7 @@ class Thermostat:
         self.integral_k_s = np.zeros(structure.n_zones)
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """What the thermostat carries to the next step: its integral."""
+        """Return what the thermostat carries to the next step: its integral."""
         return {"integral_k_s": self.integral_k_s.copy()}
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
@@ -150,8 +153,7 @@ class Thermostat:
         self.integral_k_s = np.array(saved["integral_k_s"], dtype=float)
 
     def step(self, data: StepData) -> Decision:
-        """The PI law on the measured rooms while occupied, HVAC off otherwise; the
-        time-of-use battery rule."""
+        """Decide the step: the PI law while occupied, HVAC off otherwise, the TOU battery rule."""
         t0 = time.perf_counter()
         st, ahu = self.st, self.st.air_handler
         rooms = np.asarray(data.measurement.room_temps_c, dtype=float)
@@ -201,8 +203,10 @@ class Thermostat:
 
 
 def setpoint_of(scenario: Scenario) -> float:
-    """The configured set-point [°C], or three quarters up the occupied comfort band;
-    a :class:`~hvacsim.errors.ScenarioError` if it lies outside that band."""
+    """Return the configured set-point [°C], or three quarters up the occupied band.
+
+    A set-point outside that band is a :class:`~hvacsim.errors.ScenarioError`.
+    """
     lo, hi = scenario.occupancy.comfort_occupied_c
     sp = scenario.controller.thermostat.setpoint_c
     if sp is None:
@@ -217,15 +221,23 @@ def setpoint_of(scenario: Scenario) -> float:
 
 
 def make_thermostat(scenario: Scenario, structure: Structure, solver: object = None) -> Thermostat:
-    """The thermostat of a scenario: its law and the tariff's extreme prices (``solver``
-    is not used: the thermostat solves nothing)."""
+    """Build the thermostat of a scenario: its law and the tariff's extreme prices.
+
+    ``solver`` is not used: the thermostat solves nothing.
+    """
     cfg = scenario.controller.thermostat
     law = ThermostatLaw(
         setpoint_c=setpoint_of(scenario),
         proportional_gain_kg_s_per_k=cfg.proportional_gain_kg_s_per_k,
         integral_time_s=cfg.integral_time_s,
     )
-    prices = [float(p) for _, _, p in scenario.tariff.tou]
+    tou = scenario.tariff.tou
+    if tou is None:  # the schema refuses tariff.csv with this controller
+        raise ScenarioError(
+            "controller.kind 'thermostat' needs a time-of-use tariff (tariff.tou)",
+            key="tariff.tou",
+        )
+    prices = [float(p) for _, _, p in tou]
     log.info(
         "thermostat: set-point %.2f °C, K_p %.3g kg/s per K, T_i %s; battery charges at "
         "%.4g and discharges at %.4g %s/kWh",

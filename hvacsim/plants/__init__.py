@@ -39,12 +39,14 @@ class Plant(Protocol):
         ...
 
     def step(self, control: Control, truth: Disturbance) -> Measurement:
-        """Apply ``control`` over one step under the true disturbances ``truth``; return
-        the meters over the step and the sensors at its end."""
+        """Apply ``control`` over one step under the true disturbances ``truth``.
+
+        Returns the meters over the step and the sensors at its end.
+        """
         ...
 
     def checkpoint(self) -> dict[str, np.ndarray]:
-        """The plant's state as arrays, for a resumed run."""
+        """Return the plant's state as arrays, for a resumed run."""
         ...
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
@@ -64,7 +66,7 @@ def register_plant(kind: str, factory: PlantFactory) -> None:
 
 
 def make_plant(scenario: Scenario, structure: Structure, kind: str = "rc") -> Plant:
-    """The plant of ``kind`` for a scenario."""
+    """Build the plant of ``kind`` for a scenario."""
     try:
         factory = PLANTS[kind]
     except KeyError:

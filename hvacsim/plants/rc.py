@@ -45,7 +45,7 @@ class RCPlant:
         self.temps_c, self.soc = self._initial[0].copy(), soc_initial
 
     def measurement(self, meter: Meter | None = None) -> Measurement:
-        """The sensors now: every node's temperature and the SOC."""
+        """Read the sensors now: every node's temperature and the SOC."""
         th = self.st.thermal
         return Measurement(
             room_temps_c=self.temps_c[th.zone_index],
@@ -60,7 +60,7 @@ class RCPlant:
         return self.measurement()
 
     def meter(self, u: Control, dist: Disturbance) -> Meter:
-        """The meters over a step of control ``u`` under the disturbances ``dist``."""
+        """Return the meters over a step of control ``u`` under the disturbances ``dist``."""
         ahu = self.st.air_handler
         rooms = self.temps_c[self.st.thermal.zone_index]
         fan = float(ahu.fan_power_kw(u.flow_kg_s))
@@ -105,7 +105,7 @@ class RCPlant:
 
 
 def rc_plant(scenario: Scenario, structure: Structure) -> RCPlant:
-    """The RC plant of a scenario, at its initial temperatures and SOC."""
+    """Build the RC plant of a scenario, at its initial temperatures and SOC."""
     bat = scenario.battery
     return RCPlant(
         structure,

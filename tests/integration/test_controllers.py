@@ -188,7 +188,10 @@ def test_thermostat_battery_rule(scenarios_dir, extra, limits):
             to_empty = (kept - bat.soc_min) * bat.capacity_kwh / (bat.efficiency * dt_h)
             f = r.forecast
             demand = _hvac_kw(
-                sc, r.decision.control.flow_kg_s[0], r.measurement.node_temps_c[-1], f.outdoor_temp_c
+                sc,
+                r.decision.control.flow_kg_s[0],
+                r.measurement.node_temps_c[-1],
+                f.outdoor_temp_c,
             )
             demand += f.load_kw - f.pv_kw
             options = {

@@ -90,7 +90,9 @@ def test_invariants_hold_on_random_scenarios(data):
         if bat.model == "paper":  # ρ on charge and discharge alike
             stored_kw = bat.efficiency * p_b
         else:  # η_c on charge, 1/η_d on discharge
-            stored_kw = bat.charge_efficiency * max(p_b, 0) - max(-p_b, 0) / bat.discharge_efficiency
+            stored_kw = (
+                bat.charge_efficiency * max(p_b, 0) - max(-p_b, 0) / bat.discharge_efficiency
+            )
         soc = (1 - bat.decay_per_step) * rec.measurement.soc + stored_kw * dt_h / bat.capacity_kwh
         assert abs(nxt.soc - soc) < 1e-12
         if not rec.decision.failed:

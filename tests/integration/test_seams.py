@@ -149,10 +149,14 @@ def test_the_loop_checkpoints_a_toy_plant(one_room_scenario):
 def test_a_registered_controller_kind_is_built_by_name(one_room_scenario, monkeypatch):
     from hvacsim import controllers
 
-    monkeypatch.setitem(controllers.CONTROLLERS, "thermostat", controllers.CONTROLLERS["thermostat"])
+    monkeypatch.setitem(
+        controllers.CONTROLLERS, "thermostat", controllers.CONTROLLERS["thermostat"]
+    )
     register_controller("thermostat", lambda scenario, structure, solver: OnOff())
     sc = one_room_scenario.model_copy(
-        update={"controller": one_room_scenario.controller.model_copy(update={"kind": "thermostat"})}
+        update={
+            "controller": one_room_scenario.controller.model_copy(update={"kind": "thermostat"})
+        }
     )
     assert isinstance(ClosedLoop(sc, plant=OneRoomPlant()).controller, OnOff)
 

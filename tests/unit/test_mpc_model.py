@@ -110,7 +110,9 @@ def test_linear_plan_powers_match_the_linear_models_expressions(problem):
 
     st, data, _ = problem
     m = len(st.air_handler.supply_air_temp_c)
-    point = lin.OperatingPoint(0.5 * (st.air_handler.flow_min_kg_s + st.air_handler.flow_max_kg_s), np.full(m, 23.0), 30.0)
+    point = lin.OperatingPoint(
+        0.5 * (st.air_handler.flow_min_kg_s + st.air_handler.flow_max_kg_s), np.full(m, 23.0), 30.0
+    )
     lm = lin.linearise(st, point)
     mdl = lin.build_model(st, lm)
     mpc_model.load_data(mdl, st, data, data.measurement.node_temps_c)
