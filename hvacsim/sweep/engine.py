@@ -75,6 +75,7 @@ class CaseResult:
     skipped: bool = False  # complete from an earlier run: not run again
 
     def state(self) -> dict[str, Any]:
+        """Return the state as plain data (what store.summary_rows reads)."""
         return {
             "status": self.status,
             "error": self.error,
@@ -95,6 +96,7 @@ class Progress:
 
     @property
     def remaining(self) -> int:
+        """Cases neither done nor failed."""
         return self.total - self.done - self.failed
 
 
@@ -113,18 +115,21 @@ class SweepResult:
 
     @property
     def skipped(self) -> int:
+        """Cases complete from an earlier run, not run again."""
         return sum(r.skipped for r in self.cases)
 
     @property
     def failed(self) -> int:
+        """Cases that failed."""
         return sum(r.status == "failed" for r in self.cases)
 
     @property
     def ok(self) -> bool:
+        """Whether every case is ok."""
         return all(r.status == "ok" for r in self.cases)
 
     def summary(self) -> pd.DataFrame:
-        """summary.csv as a DataFrame."""
+        """Read summary.csv as a DataFrame."""
         return pd.read_csv(self.summary_path, dtype={"case_id": str, "label": str})
 
 
@@ -162,8 +167,10 @@ def _check_identifies(
 def resolve_pivot(
     spec: SweepSpec, pivot: PivotSpec | Sequence[str] | None, cases: Sequence[Case]
 ) -> PivotSpec | None:
-    """The pivot to write (``pivot`` given, else the sweep file's), checked up front:
-    its rows and columns must be summary columns that tell the cases apart."""
+    """Return the pivot to write (``pivot`` given, else the sweep file's), checked.
+
+    Its rows and columns must be summary columns that tell the cases apart.
+    """
     if pivot is not None and not isinstance(pivot, PivotSpec):
         rows, cols, metric = pivot
         pivot = PivotSpec(rows, cols, metric)
@@ -186,8 +193,11 @@ def resolve_pivot(
 
 
 def resolve_plot(spec: SweepSpec, cases: Sequence[Case]) -> PlotSpec | None:
-    """sweep.png's axes: the file's ``plot:``, else automatic for a sweep whose only
-    block is a grid of one or two numeric parameters."""
+    """Return sweep.png's axes (None: no figure).
+
+    The file's ``plot:``, else automatic for a sweep whose only block is a grid of one or
+    two numeric parameters.
+    """
     if spec.plot_disabled:
         return None
     if spec.plot is None:
@@ -252,13 +262,16 @@ def _draw(out: Path, plot: PlotSpec, cases: Sequence[CaseResult], spec: SweepSpe
 def carry_over(
     prev: CaseResult, prev_scenario: Scenario, case: Case
 ) -> tuple[list[Param], dict[str, Any]]:
-    """The overrides that start ``case`` where ``prev`` ended: every node's
-    temperature (building.nodes.<n>.initial_temp_c) and the SOC (battery.soc_initial)
-    from ``prev``'s kpis.json final_state. Returns them and a record for done.json.
+    """Return the overrides that start ``case`` where ``prev`` ended.
+
+    They set every node's temperature (building.nodes.<n>.initial_temp_c) and the SOC
+    (battery.soc_initial) from ``prev``'s kpis.json final_state; returned with a record
+    for done.json.
 
     Nothing is clamped silently: a SOC outside [soc_min, soc_max] by float noise
     (:data:`SOC_NOISE`) is moved onto the bound with a warning in the log; farther out
-    is a :class:`SweepError`."""
+    is a :class:`SweepError`.
+    """
     fs = (prev.kpis or {}).get("final_state") or {}
     template = case.scenario
     own = {p.key for p in case.own}
@@ -334,7 +347,7 @@ def _locked(out: Path) -> Iterator[None]:
         try:
             import fcntl
         except ImportError:  # pragma: no cover - not POSIX
-            fcntl = None
+            fcntl = None  # type: ignore[assignment]
         if fcntl is not None:
             try:
                 fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -452,8 +465,9 @@ class _Sweep:
         r = self.results[case.id]
         folder = store.case_dir(self.out, case.id)
         files = res.get("files") or {}
-        status, error = res.get("status"), res.get("error") or ""
-        kpis = None
+        status: str = res.get("status", "")
+        error: str = res.get("error") or ""
+        kpis: dict[str, Any] | None = None
         if status == "ok":
             try:
                 kpis = json.loads(files[results.KPIS])
@@ -485,6 +499,7 @@ class _Sweep:
         r.status, r.error, r.kpis = status, error, kpis
         r.wall_time_s = res.get("wall_time_s")
         if status == "ok":
+            assert kpis is not None  # read above, else the status is failed
             log.info(
                 "case %s: ok in %.1f s, cost %.4f, discomfort %.4f K·h, solver failures %s",
                 case.id,
@@ -499,7 +514,7 @@ class _Sweep:
         return r
 
     def fail(self, case: Case, error: str) -> CaseResult:
-        """A case that is not run at all (its scenario could not be made)."""
+        """Record a case that is not run at all (its scenario could not be made)."""
         r = self.results[case.id]
         r.status, r.error = "failed", error
         log.warning("case %s: failed: %s", case.id, error)
@@ -703,9 +718,11 @@ def sweep_status(
     chain: bool | None = None,
     pivot: PivotSpec | Sequence[str] | None = None,
 ) -> list[tuple[Case, str]]:
-    """Validate a sweep (as :func:`run_sweep` does before running) and tell, per case,
-    whether its folder is ``complete`` or it is ``to run``. In a chain, a case after the
-    first incomplete one is ``to run`` (its start state is not known yet)."""
+    """Validate a sweep and tell, per case, whether it is ``complete`` or ``to run``.
+
+    The validation is :func:`run_sweep`'s before it runs anything. In a chain, a case
+    after the first incomplete one is ``to run`` (its start state is not known yet).
+    """
     spec = load_sweep(spec_path)
     if chain is not None:
         spec = dataclasses.replace(spec, chain=chain)

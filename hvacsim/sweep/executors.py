@@ -31,7 +31,9 @@ Result = dict[str, Any]
 class Executor(Protocol):
     """Runs tasks and yields their results as they finish."""
 
-    def run(self, tasks: Sequence[Task]) -> Iterator[tuple[Task, Result]]: ...
+    def run(self, tasks: Sequence[Task]) -> Iterator[tuple[Task, Result]]:
+        """Run ``tasks``; yield each with its result as it finishes, in any order."""
+        ...
 
     def close(self, wait: bool = True) -> None:
         """Release the workers; ``wait=False``: do not wait for running cases."""
@@ -39,7 +41,7 @@ class Executor(Protocol):
 
 
 def default_workers() -> int:
-    """Number of cores this process may use."""
+    """Return the number of cores this process may use."""
     try:
         return len(os.sched_getaffinity(0))
     except AttributeError:  # not Linux
@@ -47,8 +49,10 @@ def default_workers() -> int:
 
 
 class LocalExecutor:
-    """A pool of ``workers`` local processes (the 'spawn' start method: a fresh
-    interpreter per worker, no state inherited from the owner).
+    """A pool of ``workers`` local processes.
+
+    They are started with the 'spawn' method: a fresh interpreter per worker, no state
+    inherited from the owner.
 
     At most ``workers`` cases are in flight, so when a worker process dies (a crash in
     native code, the OOM killer) the cases that were running are known. Those are run
@@ -75,6 +79,7 @@ class LocalExecutor:
             self._pool = None
 
     def run(self, tasks: Sequence[Task]) -> Iterator[tuple[Task, Result]]:
+        """Run ``tasks``; yield each with its result as it finishes."""
         pending: deque[Task] = deque(tasks)
         suspects: deque[Task] = deque()  # were running when a worker died
         inflight: dict[Future, Task] = {}
@@ -131,19 +136,24 @@ class LocalExecutor:
                 fut.cancel()
 
     def close(self, wait: bool = True) -> None:
+        """Release the workers; ``wait=False``: do not wait for running cases."""
         if self._pool is not None:
             self._pool.shutdown(wait=wait, cancel_futures=True)
             self._pool = None
 
 
 class InProcessExecutor:
-    """The cases one after another in this process (``workers=0``): for debugging
-    (breakpoints, profilers). A case that crashes the interpreter ends the sweep."""
+    """The cases one after another in this process (``workers=0``).
+
+    For debugging (breakpoints, profilers). A case that crashes the interpreter ends the
+    sweep.
+    """
 
     def __init__(self, fn: Callable[[Task], Result] = execute_case) -> None:
         self.fn = fn
 
     def run(self, tasks: Sequence[Task]) -> Iterator[tuple[Task, Result]]:
+        """Run ``tasks``; yield each with its result as it finishes."""
         for t in tasks:
             try:
                 res = self.fn(t)
@@ -152,6 +162,7 @@ class InProcessExecutor:
             yield t, res
 
     def close(self, wait: bool = True) -> None:
+        """Release the workers; ``wait=False``: do not wait for running cases."""
         pass
 
 
@@ -223,9 +234,12 @@ class DaskExecutor:
                 __version__,
                 ", ".join(f"{w} {v}" for w, v in other.items()),
             )
-        log.info("Dask cluster %s: %d worker(s)", self.client.scheduler.address, len(versions))
+        rpc = self.client.scheduler
+        address = rpc.address if rpc is not None else "(not connected)"
+        log.info("Dask cluster %s: %d worker(s)", address, len(versions))
 
     def run(self, tasks: Sequence[Task]) -> Iterator[tuple[Task, Result]]:
+        """Run ``tasks``; yield each with its result as it finishes."""
         from dask.distributed import as_completed
 
         futures = {}
@@ -246,6 +260,7 @@ class DaskExecutor:
                 fut.cancel()
 
     def close(self, wait: bool = True) -> None:
+        """Release the workers; ``wait=False``: do not wait for running cases."""
         if self._own_client:
             self.client.close()
         if self._cluster is not None:
@@ -255,9 +270,12 @@ class DaskExecutor:
 def make_executor(
     workers: int | None, scheduler: Any = None, n_tasks: int | None = None
 ) -> Executor:
-    """A Dask executor when ``scheduler`` is given; else a local process pool of
-    ``workers`` (default: the number of cores), no larger than ``n_tasks``; ``workers=0``
-    runs the cases in this process."""
+    """Return the executor for ``workers`` and ``scheduler``.
+
+    A Dask executor when ``scheduler`` is given; else a local process pool of ``workers``
+    (default: the number of cores), no larger than ``n_tasks``; ``workers=0`` runs the
+    cases in this process.
+    """
     if workers is not None and workers < 0:
         raise HvacsimError(f"--workers must be 0 or more, found {workers}")
     if scheduler is not None:

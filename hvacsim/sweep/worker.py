@@ -68,7 +68,7 @@ def make_task(
 
 
 def failure(task: dict[str, Any], message: str, tb: str = "") -> dict[str, Any]:
-    """A result for a case that could not even be started or whose worker died."""
+    """Return the result of a case that could not even be started or whose worker died."""
     return {
         "case_id": task["case_id"],
         "status": "failed",
@@ -82,10 +82,16 @@ def failure(task: dict[str, Any], message: str, tb: str = "") -> dict[str, Any]:
 
 
 def execute_case(task: dict[str, Any]) -> dict[str, Any]:
-    """Run one case; return ``{case_id, status, error, traceback, files, wall_time_s,
-    worker, hvacsim_version}``. ``files`` maps each output file's name to its bytes
-    (for a failed case, whatever had been written, e.g. run.log). A failure of the case
-    itself is returned, not raised."""
+    """Run one case.
+
+    Returns
+    -------
+    dict
+        ``{case_id, status, error, traceback, files, wall_time_s, worker,
+        hvacsim_version}``. ``files`` maps each output file's name to its bytes (for a
+        failed case, whatever had been written, e.g. run.log). A failure of the case
+        itself is returned, not raised.
+    """
     from hvacsim.runner import run_scenario
     from hvacsim.scenario import assign, validate_data
 
