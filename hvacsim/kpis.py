@@ -8,6 +8,28 @@ import numpy as np
 import pandas as pd
 
 
+def billing_periods(times: pd.DatetimeIndex, billing_period: str) -> np.ndarray:
+    """Return the billing period of each time, the window of the demand charge.
+
+    Parameters
+    ----------
+    times
+        Time-zone-aware step start times, in the tariff's local time.
+    billing_period
+        ``"run"``: one period for the whole run; ``"month"``: each local calendar month.
+
+    Returns
+    -------
+    numpy.ndarray
+        One label per time: ``"run"``, or the month as ``"YYYY-MM"``.
+    """
+    if billing_period == "run":
+        return np.full(len(times), "run", dtype=object)
+    if billing_period == "month":
+        return np.asarray(times.strftime("%Y-%m"), dtype=object)
+    raise ValueError(f"unknown billing period {billing_period!r}")
+
+
 def _stats(values: pd.Series) -> dict[str, float]:
     v = values.dropna().to_numpy(float)
     if len(v) == 0:
@@ -123,11 +145,8 @@ def bill_kpis(
         raise ValueError("the step must be a whole number of demand intervals")
     energy = float(trace["cost"].sum())
     grid = trace["grid_power_kw"].astype(float).to_numpy()
-    if billing_period == "run":
-        labels = np.array(["run"] * len(trace))
-    else:
-        t = pd.to_datetime(trace["time"], format="ISO8601", utc=True).dt.tz_convert(timezone)
-        labels = t.dt.strftime("%Y-%m").to_numpy()
+    times = pd.DatetimeIndex(pd.to_datetime(trace["time"], format="ISO8601", utc=True))
+    labels = billing_periods(times.tz_convert(timezone), billing_period)
     periods: list[dict[str, Any]] = []  # kpis.json's billing_periods
     for label in dict.fromkeys(labels):  # in order of appearance
         sel = labels == label

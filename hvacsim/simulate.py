@@ -15,13 +15,14 @@ import numpy as np
 
 from hvacsim.components.air_handler import AirHandler
 from hvacsim.controllers import Controller, make_controller
+from hvacsim.kpis import billing_periods
 from hvacsim.physics import rc_network
 from hvacsim.plants import Plant, make_plant
 from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
 from hvacsim.scenario import Scenario
 from hvacsim.system import Decision, Disturbance, Measurement, Meter, Plan, StepData, Structure
 
-__all__ = ["ClosedLoop", "StepRecord", "billing_periods", "structure_of", "thermal_model"]
+__all__ = ["ClosedLoop", "StepRecord", "structure_of", "thermal_model"]
 
 log = logging.getLogger(__name__)
 
@@ -260,16 +261,3 @@ def _part(saved: dict[str, np.ndarray], prefix: str) -> dict[str, np.ndarray]:
 
 
 _DIST_FIELDS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw", "pv_kw")
-
-
-def billing_periods(index, billing_period: str) -> np.ndarray:
-    """Return the billing window of each step.
-
-    0 for the whole run ("run"), or year·12 + month of the step's local start time
-    ("month").
-    """
-    if billing_period == "run":
-        return np.zeros(len(index), dtype=int)
-    if billing_period == "month":
-        return (index.year * 12 + index.month - 1).to_numpy(dtype=int)
-    raise ValueError(f"unknown billing period {billing_period!r}")
