@@ -17,11 +17,29 @@ def _rows(a: np.ndarray) -> list:
 
 
 def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
-    """The problem solved at ``step`` (the closed loop is simulated up to it first).
+    """Export the problem solved at ``step`` (the closed loop is simulated up to it first).
 
     Row k of d_forecast, price_per_kwh, load_kw and pv_kw is step t+k; row k of
     temp_min_c/temp_max_c is the band (as the controller applies it, after the
     comfort margin) on the predicted room temperature at step t+k+1; null = no limit.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        The scenario to run.
+    step : int
+        The step t whose problem is exported, 0 ≤ step < the scenario's steps.
+
+    Returns
+    -------
+    dict[str, Any]
+        The problem's matrices, data, parameters and the controller's outcome, as JSON
+        values.
+
+    Raises
+    ------
+    ValueError
+        ``step`` lies outside the scenario's steps.
     """
     n = scenario.time.n_steps
     if not 0 <= step < n:

@@ -71,8 +71,22 @@ class LinearisedModel:
     chiller_kw_per_k_out: float  # [kW/K]
 
     def predict(self, x: np.ndarray, flow_kg_s: np.ndarray, d: np.ndarray) -> np.ndarray:
-        """Predicted node temperatures after one step [°C] from node temperatures x [°C],
-        flows [kg/s] and disturbances d = [T_out °C, I_sol W/m², Q_int W]."""
+        """Predict the node temperatures after one step.
+
+        Parameters
+        ----------
+        x : np.ndarray
+            Node temperatures [°C].
+        flow_kg_s : np.ndarray
+            Supply-air flow of each zone [kg/s].
+        d : np.ndarray
+            Disturbances [T_out °C, I_sol W/m², Q_int W].
+
+        Returns
+        -------
+        np.ndarray
+            Node temperatures one step later [°C].
+        """
         return self.a @ x + self.b @ flow_kg_s + self.offset_c + self.e @ d
 
     # The powers below sum over the last axis (the zones): one step's flows and room
@@ -99,7 +113,7 @@ class LinearisedModel:
     def hvac_power_kw(
         self, flow_kg_s: np.ndarray, rooms_c: np.ndarray, t_out_c: float | np.ndarray
     ) -> float | np.ndarray:
-        """The controller's HVAC power max(0, tangent fan + chiller) [kW]."""
+        """Return the controller's HVAC power max(0, tangent fan + chiller) [kW]."""
         tangent = self.fan_power_kw(flow_kg_s) + self.chiller_power_kw(flow_kg_s, rooms_c, t_out_c)
         return _per_step(np.maximum(0.0, tangent))
 
@@ -109,7 +123,26 @@ def _per_step(power) -> float | np.ndarray:
 
 
 def linearise(st: Structure, point: OperatingPoint) -> LinearisedModel:
-    """The Jacobian linearisation of the building and HVAC model around ``point``."""
+    """Linearise the building and HVAC model around ``point`` (its Jacobian).
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    point : OperatingPoint
+        Where to linearise: one flow [kg/s] and room temperature [°C] per zone and the
+        outdoor temperature [°C].
+
+    Returns
+    -------
+    LinearisedModel
+        The affine dynamics and tangent powers.
+
+    Raises
+    ------
+    ValueError
+        The operating point does not have one flow and one room temperature per zone.
+    """
     th = st.thermal
     u0 = np.asarray(point.flow_kg_s, dtype=float)
     y0 = np.asarray(point.room_temp_c, dtype=float)
@@ -145,9 +178,10 @@ def build_model(st: Structure, lm: LinearisedModel) -> pyo.ConcreteModel:
     Sets, data (variables held by equal bounds, loaded by :func:`hvacsim.mpc.model.load_data`),
     states, battery, grid, comfort, demand charge and objective are those of
     :mod:`hvacsim.mpc.model`; the dynamics and HVAC power are the linearised ones. The
-    expression ``hvac`` is p_H, so that :func:`hvacsim.mpc.model.extract_plan` reads the
-    plan: its ``fan_power_kw`` and ``chiller_power_kw`` are the tangent powers (the fan's
-    can be negative), ``hvac_power_kw`` the modelled p_H ≥ max(0, their sum).
+    expression ``hvac`` is p_H. In the plan that :func:`hvacsim.mpc.model.plan_from_values`
+    reads with :func:`plan_powers`, ``fan_power_kw`` and ``chiller_power_kw`` are the
+    tangent powers (the fan's can be negative), ``hvac_power_kw`` the modelled
+    p_H ≥ max(0, their sum).
     """
     th = st.thermal
     n, m = len(th.node_names), len(th.zone_names)
@@ -213,13 +247,31 @@ def initialize(
 def start_values(
     st: Structure, lm: LinearisedModel, data: StepData, x0: np.ndarray, guess: Plan | None
 ) -> dict[str, np.ndarray]:
-    """Ipopt's starting point: a shifted previous plan, or a cold start
-    (:func:`hvacsim.mpc.model.start_values`).
+    """Return Ipopt's starting point: a shifted previous plan, or a cold start.
 
-    The cold start rolls the linear model forward from the measured state with the
-    flows at a tenth of their range above the minimum and the battery idle, so that the
-    starting point satisfies the dynamics. p_H starts at the linear model's power, the
-    curtailment within the forecast PV and the grid power at the power balance.
+    See :func:`hvacsim.mpc.model.start_values`. The cold start rolls the linear model
+    forward from the measured state with the flows at a tenth of their range above the
+    minimum and the battery idle, so that the starting point satisfies the dynamics.
+    p_H starts at the linear model's power, the curtailment within the forecast PV and
+    the grid power at the power balance.
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    lm : LinearisedModel
+        The linearised model of the program.
+    data : StepData
+        The step's measurement and forecast.
+    x0 : np.ndarray
+        The initial state, node temperatures [°C].
+    guess : Plan or None
+        The previous plan, shifted by one step; None for a cold start.
+
+    Returns
+    -------
+    dict[str, np.ndarray]
+        The starting values by variable.
     """
     W = st.horizon_steps
 
@@ -245,17 +297,56 @@ def tangent_powers(
     temps: np.ndarray,
     disturbances: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The tangent fan and chiller power of each step [kW] (the expressions ``fan`` and
-    ``chiller`` of :func:`build_model`); arguments as :func:`hvacsim.mpc.model.hvac_powers`."""
+    """Return the tangent fan and chiller power of each step.
+
+    These are the expressions ``fan`` and ``chiller`` of :func:`build_model`.
+
+    Parameters
+    ----------
+    lm : LinearisedModel
+        The linearised model.
+    st : Structure
+        The prediction structure.
+    flows : np.ndarray
+        Supply-air flows, W × zones [kg/s].
+    temps : np.ndarray
+        Node temperatures, (W+1) × nodes; step k uses row k [°C].
+    disturbances : np.ndarray
+        Disturbances, W × 3 (outdoor temperature [°C], irradiance [W/m²], gains [W]).
+
+    Returns
+    -------
+    tuple[np.ndarray, np.ndarray]
+        Tangent fan and chiller power of each step [kW].
+
+    Raises
+    ------
+    ValueError
+        ``flows`` is not an array of steps × zones.
+    """
     flows = np.asarray(flows, dtype=float)
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
     t_out = np.asarray(disturbances)[:, T_OUT]
-    return lm.fan_power_kw(flows), lm.chiller_power_kw(flows, rooms, t_out)
+    fan, chiller = lm.fan_power_kw(flows), lm.chiller_power_kw(flows, rooms, t_out)
+    if not (isinstance(fan, np.ndarray) and isinstance(chiller, np.ndarray)):
+        raise ValueError(f"flows must be steps × zones, got an array of shape {flows.shape}")
+    return fan, chiller
 
 
-def plan_powers(lm: LinearisedModel):
-    """The plan's powers of a solution of the linear program: tangent fan and chiller
-    power, and the modelled HVAC power p_H."""
+def plan_powers(lm: LinearisedModel) -> mpc_model.PlanPowers:
+    """Return the plan's powers of a solution of the linear program.
+
+    Parameters
+    ----------
+    lm : LinearisedModel
+        The linearised model of the program.
+
+    Returns
+    -------
+    PlanPowers
+        Gives the tangent fan and chiller power and the modelled HVAC power p_H of each
+        step [kW], for :func:`hvacsim.mpc.model.plan_from_values`.
+    """
 
     def powers(st: Structure, values: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         fan, chiller = tangent_powers(lm, st, values["u"], values["x"], values["d"])

@@ -109,8 +109,10 @@ TIME_FIRST_INDEX = frozenset(
 
 
 def declare_sets(mdl: pyo.ConcreteModel, st: Structure) -> None:
-    """The index sets: steps K = 0…W−1, states J = 0…W and J1 = 1…W, nodes N, zones Z,
-    disturbances D."""
+    """Declare the index sets of the window.
+
+    Steps K = 0…W−1, states J = 0…W and J1 = 1…W, nodes N, zones Z and disturbances D.
+    """
     th = st.thermal
     n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
     mdl.K = pyo.RangeSet(0, W - 1)
@@ -122,11 +124,13 @@ def declare_sets(mdl: pyo.ConcreteModel, st: Structure) -> None:
 
 
 def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
-    """Declare the step data (the battery's and the demand charge's are declared with
-    their parts): variables held by equal bounds (the solver keeps them out of Ipopt's
-    variables), so that a solver interface that keeps the model's NLP from step to step
-    sees new data.
-    Their names are listed in ``mdl.data_names``; :func:`load_data` writes them."""
+    """Declare the step data as variables held by equal bounds.
+
+    The solver keeps these variables out of Ipopt's, so that a solver interface that
+    keeps the model's NLP from step to step sees new data. The battery's and the demand
+    charge's data are declared with their parts. Their names are listed in
+    ``mdl.data_names``; :func:`load_data` writes them.
+    """
     mdl.data_names = []
     declare_datum(mdl, "x0", mdl.N)
     declare_datum(mdl, "d", mdl.K, mdl.D)
@@ -143,8 +147,11 @@ def declare_data(mdl: pyo.ConcreteModel, st: Structure) -> None:
 
 
 def add_states(mdl: pyo.ConcreteModel, st: Structure) -> None:
-    """Node temperatures x, flows u, comfort slack s, grid power, curtailed PV and the
-    initial state x[0] = x0."""
+    """Declare the states and the initial state x[0] = x0.
+
+    These are the node temperatures x, flows u, comfort slack s, grid power and
+    curtailed PV.
+    """
     umin, umax = st.air_handler.flow_min_kg_s, st.air_handler.flow_max_kg_s
     mdl.x = pyo.Var(mdl.J, mdl.N, initialize=20.0)
     mdl.u = pyo.Var(mdl.K, mdl.Z, bounds=lambda _, k, z: (umin[z], umax[z]))
@@ -158,8 +165,10 @@ def add_states(mdl: pyo.ConcreteModel, st: Structure) -> None:
 
 
 def add_battery(mdl: pyo.ConcreteModel, st: Structure) -> None:
-    """The battery (if any): its SOC, power (expression ``pbat``) and dynamics
-    (:meth:`hvacsim.components.battery.Battery.add_to_model`)."""
+    """Add the battery, if any: its SOC, power (expression ``pbat``) and dynamics.
+
+    See :meth:`hvacsim.components.battery.Battery.add_to_model`.
+    """
     if st.battery is not None:
         st.battery.add_to_model(mdl, st.dt_h)
 
@@ -167,8 +176,19 @@ def add_battery(mdl: pyo.ConcreteModel, st: Structure) -> None:
 def add_grid_comfort_and_objective(
     mdl: pyo.ConcreteModel, st: Structure, hvac_power_kw: Callable[[int], object]
 ) -> None:
-    """Power balance, curtailment, comfort slack, the demand charge (if any) and the
-    objective; ``hvac_power_kw`` gives the HVAC power of step k as an expression."""
+    """Add the power balance, curtailment, comfort slack, demand charge and objective.
+
+    The demand charge is added only where the scenario has one.
+
+    Parameters
+    ----------
+    mdl : pyo.ConcreteModel
+        The model, with its sets, data, states and battery declared.
+    st : Structure
+        The prediction structure.
+    hvac_power_kw : Callable[[int], object]
+        The HVAC power of step k as an expression [kW].
+    """
     room = st.thermal.zone_index
     dt_h = st.dt_h
     bat = st.battery
@@ -204,9 +224,21 @@ def add_grid_comfort_and_objective(
     mdl.objective = pyo.Objective(expr=total, sense=pyo.minimize)
 
 
-def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
-    """The peak variable over the billed grid power and the peak already metered; returns
-    the demand cost (expression)."""
+def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure) -> pyo.Expression:
+    """Add the peak variable over the billed grid power and the peak already metered.
+
+    Parameters
+    ----------
+    mdl : pyo.ConcreteModel
+        The model, with its grid power declared.
+    st : Structure
+        The prediction structure (its demand charge [per kW]).
+
+    Returns
+    -------
+    pyo.Expression
+        The demand cost, c_D · (peak − peak0).
+    """
     declare_datum(mdl, "peak0")  # peak already metered in the billing window [kW]
     declare_datum(mdl, "billed", mdl.K)  # 1: step k is billed in the current window
     mdl.peak = pyo.Var(bounds=(0.0, None), initialize=0.0)
@@ -227,9 +259,23 @@ def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure):
 
 
 def data_values(st: Structure, data: StepData, x0: np.ndarray) -> dict[str, np.ndarray]:
-    """One step's initial state ``x0`` (node temperatures [°C], from the controller's
-    estimator), measured SOC and forecast as the values of the model's data variables
-    (``mdl.data_names``), each shaped like its component's index."""
+    """Give one step's data as the values of the model's data variables.
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    data : StepData
+        The step's measurement (its SOC) and forecast.
+    x0 : np.ndarray
+        The initial state, node temperatures from the controller's estimator [°C].
+
+    Returns
+    -------
+    dict[str, np.ndarray]
+        The values by data variable (``mdl.data_names``), each shaped like its
+        component's index.
+    """
     W = st.horizon_steps
     if data.horizon_steps != W:
         raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
@@ -266,15 +312,18 @@ def load_data(mdl: pyo.ConcreteModel, st: Structure, data: StepData, x0: np.ndar
     write_values(mdl, data_values(st, data, x0), hold=True)
 
 
-def declare_datum(mdl: pyo.ConcreteModel, name: str, *index) -> None:
+def declare_datum(mdl: pyo.ConcreteModel, name: str, *index: object) -> None:
     """Declare a data item: a variable whose bounds hold it at its value."""
     mdl.add_component(name, pyo.Var(*index, bounds=(0.0, 0.0), initialize=0.0))
     mdl.data_names.append(name)
 
 
-def component_shape(comp) -> tuple[int, ...]:
-    """The shape of a component's values as arrays: () for a scalar, one axis per set
-    of its index (e.g. (W + 1, n) for x over J × N)."""
+def component_shape(comp: pyo.Component) -> tuple[int, ...]:
+    """Return the shape of a component's values as an array.
+
+    That is () for a scalar and one axis per set of its index (e.g. (W + 1, n) for x
+    over J × N).
+    """
     if not comp.is_indexed():
         return ()
     index = comp.index_set()
@@ -283,14 +332,23 @@ def component_shape(comp) -> tuple[int, ...]:
     return (len(index),)
 
 
-def component_datas(comp) -> list:
-    """A component's data objects in the order of its index set (row-major)."""
+def component_datas(comp: pyo.Component) -> list:
+    """Return a component's data objects in the order of its index set (row-major)."""
     return [comp[i] for i in comp.index_set()] if comp.is_indexed() else [comp]
 
 
 def write_values(mdl: pyo.ConcreteModel, values: dict[str, np.ndarray], hold: bool = False) -> None:
-    """Set the model's variables from arrays (:func:`component_shape`); ``hold``: also
-    hold them there by equal bounds (data)."""
+    """Set the model's variables from arrays.
+
+    Parameters
+    ----------
+    mdl : pyo.ConcreteModel
+        The model.
+    values : dict[str, np.ndarray]
+        Values by variable name, each shaped as :func:`component_shape`.
+    hold : bool
+        Also hold the variables there by equal bounds (data).
+    """
     for name, arr in values.items():
         flat = np.asarray(arr, dtype=float).ravel()
         for var, val in zip(component_datas(getattr(mdl, name)), flat, strict=True):
@@ -302,7 +360,7 @@ def write_values(mdl: pyo.ConcreteModel, values: dict[str, np.ndarray], hold: bo
 
 
 def read_values(mdl: pyo.ConcreteModel) -> dict[str, np.ndarray]:
-    """The values of all the model's variables as arrays (NaN where unset)."""
+    """Return the values of all the model's variables as arrays (NaN where unset)."""
     out = {}
     for comp in mdl.component_objects(pyo.Var, descend_into=False):
         vals = [np.nan if v.value is None else v.value for v in component_datas(comp)]
@@ -329,12 +387,30 @@ def start_values(
     guess: Plan | None,
     cold_temps: Callable[[np.ndarray], np.ndarray] | None = None,
 ) -> dict[str, np.ndarray]:
-    """The starting point: a shifted previous plan, or a cold start (arrays by variable).
+    """Return the starting point: a shifted previous plan, or a cold start.
 
     The cold start holds the measured state over the window (or takes the node
     temperatures ``cold_temps(flows)``, W+1 × n, for its flows), flows at a tenth of
     their range above the minimum (the cubic fan power has zero slope at u = 0)
     and the battery idle. Each value is put inside its variable's bounds.
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    data : StepData
+        The step's measurement and forecast.
+    x0 : np.ndarray
+        The initial state, node temperatures [°C].
+    guess : Plan or None
+        The previous plan, shifted by one step; None for a cold start.
+    cold_temps : Callable[[np.ndarray], np.ndarray] or None
+        The cold start's node temperatures [°C] for its flows [kg/s]; None holds ``x0``.
+
+    Returns
+    -------
+    dict[str, np.ndarray]
+        The starting values by variable.
     """
     W, m = st.horizon_steps, st.n_zones
     ahu = st.air_handler
@@ -370,8 +446,11 @@ def start_values(
 
 
 def start_grid(st: Structure, data: StepData, values: dict, grid: np.ndarray) -> None:
-    """Start the grid power at ``grid`` (clipped at 0) and the peak (demand charge) at
-    the highest billed grid power of the start, or the peak already metered."""
+    """Start the grid power at ``grid`` [kW], clipped at 0.
+
+    With a demand charge, the peak starts at the highest billed grid power of the start
+    or at the peak already metered, whichever is higher. Both go into ``values``.
+    """
     values["pgrid"] = np.maximum(0.0, np.asarray(grid, dtype=float))
     if st.demand_charge_per_kw > 0:
         billed = np.ones(st.horizon_steps) if data.demand_billed is None else data.demand_billed
@@ -381,7 +460,7 @@ def start_grid(st: Structure, data: StepData, values: dict, grid: np.ndarray) ->
 
 
 def net_power_kw(st: Structure, data: StepData, values: dict, hvac_kw: np.ndarray) -> np.ndarray:
-    """The grid balance of a point: HVAC + load + battery − (PV − curtailed) [kW]."""
+    """Return the grid balance of a point: HVAC + load + battery − (PV − curtailed) [kW]."""
     return hvac_kw + data.load_kw + battery_power_kw(st, values) - data.pv_kw + values["pcurt"]
 
 
@@ -395,9 +474,26 @@ def battery_power_kw(st: Structure, values: dict) -> np.ndarray:
 def hvac_powers(
     st: Structure, flows: np.ndarray, temps: np.ndarray, disturbances: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The model's fan and chiller power of each step [kW] (the expressions ``fan`` and
-    ``chiller`` of :func:`build_model`) from flows (W × zones), node temperatures
-    ((W+1) × nodes; step k uses row k) and disturbances (W × 3)."""
+    """Return the model's fan and chiller power of each step.
+
+    These are the expressions ``fan`` and ``chiller`` of :func:`build_model`.
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    flows : np.ndarray
+        Supply-air flows, W × zones [kg/s].
+    temps : np.ndarray
+        Node temperatures, (W+1) × nodes; step k uses row k [°C].
+    disturbances : np.ndarray
+        Disturbances, W × 3 (outdoor temperature [°C], irradiance [W/m²], gains [W]).
+
+    Returns
+    -------
+    tuple[np.ndarray, np.ndarray]
+        Fan and chiller power of each step [kW].
+    """
     flows = np.asarray(flows, dtype=float)
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
     ahu = st.air_handler
@@ -421,8 +517,24 @@ def plan_from_values(
     objective: float,
     powers: PlanPowers = nl_plan_powers,
 ) -> Plan:
-    """The plan of a solution given as arrays by variable (and data); ``powers`` gives
-    the model's fan, chiller and HVAC power of each step."""
+    """Build the plan of a solution.
+
+    Parameters
+    ----------
+    st : Structure
+        The prediction structure.
+    values : dict[str, np.ndarray]
+        The solution (and data) as arrays by variable.
+    objective : float
+        The solution's objective value.
+    powers : PlanPowers
+        Gives the model's fan, chiller and HVAC power of each step [kW].
+
+    Returns
+    -------
+    Plan
+        The planned trajectories over the window.
+    """
     W, m = st.horizon_steps, st.n_zones
     fan, chiller, hvac = powers(st, values)
     if st.battery is not None:

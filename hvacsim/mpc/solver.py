@@ -35,8 +35,7 @@ from hvacsim.mpc import model
 
 try:
     import cyipopt
-
-    _ProblemBase = cyipopt.Problem
+    from cyipopt import Problem as _ProblemBase
 except ImportError:  # IpoptSolver("cyipopt") says so when it is asked for
     cyipopt = None
     _ProblemBase = object
@@ -197,6 +196,7 @@ class SolveResult:
 
     @property
     def usable(self) -> bool:
+        """Whether the solve's point can be used (status 'optimal' or 'acceptable')."""
         return self.status in USABLE
 
 
@@ -286,20 +286,52 @@ class IpoptSolver:
             )
 
     def warm_state(self, mdl: pyo.ConcreteModel) -> tuple[np.ndarray, ...] | None:
-        """The multipliers that the next solve of ``mdl`` would warm-start from."""
+        """Return the multipliers that the next solve of ``mdl`` would warm-start from.
+
+        Parameters
+        ----------
+        mdl : pyo.ConcreteModel
+            The model solved before.
+
+        Returns
+        -------
+        tuple[np.ndarray, ...] or None
+            The constraint multipliers and those of the lower and upper bounds of the
+            last usable solve; None where there is none (or no NLP is kept with ``mdl``).
+        """
         session = getattr(mdl, "_hvacsim_nlp_session", None)
         return None if session is None else session.duals
 
     def set_warm_state(self, mdl: pyo.ConcreteModel, duals: tuple[np.ndarray, ...]) -> None:
-        """Restore multipliers saved by :meth:`warm_state` (a resumed run)."""
+        """Restore multipliers saved by :meth:`warm_state` (a resumed run).
+
+        Parameters
+        ----------
+        mdl : pyo.ConcreteModel
+            The model to solve next.
+        duals : tuple[np.ndarray, ...]
+            The constraint multipliers and those of the lower and upper bounds, as
+            :meth:`warm_state` returned them.
+
+        Raises
+        ------
+        ValueError
+            ``duals`` does not hold three arrays.
+        """
+        if len(duals) != 3:
+            raise ValueError(
+                "a warm state is 3 arrays of multipliers (constraints, lower and upper "
+                f"bounds), got {len(duals)}"
+            )
+        mult_g, z_l, z_u = (np.asarray(d, dtype=float) for d in duals)
         if self.name == "cyipopt" and self._reusable(mdl):
-            self._session(mdl).duals = tuple(np.asarray(d, dtype=float) for d in duals)
+            self._session(mdl).duals = (mult_g, z_l, z_u)
 
     def _reusable(self, mdl: pyo.ConcreteModel) -> bool:
         return self.reuse_nlp and hasattr(mdl, "data_names")
 
     def _session(self, mdl: pyo.ConcreteModel) -> NlpSession:
-        """The model's NLP, built at its first solve and kept with it."""
+        """Return the model's NLP, built at its first solve and kept with it."""
         session = getattr(mdl, "_hvacsim_nlp_session", None)
         if session is None:
             session = NlpSession(mdl)
@@ -367,7 +399,7 @@ class NlpSession:
         # Ipopt sees the decision variables only: the data are held inside the callbacks
         self.callbacks = _Callbacks(self.nlp, self.data_idx)
         free = self.callbacks.free
-        timed = getattr(mdl, "time_first_index", set())
+        timed: set[str] = getattr(mdl, "time_first_index", set())
         shift = self.callbacks.reduced[_shift_map(self.variables, timed)[free]]
         self.var_shift = np.where(shift >= 0, shift, np.arange(len(free)))
         self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
@@ -384,12 +416,34 @@ class NlpSession:
         start: dict[str, np.ndarray] | None = None,
         warm_duals: bool = False,
     ) -> SolveResult:
-        """Solve from ``start`` with the data held at ``data`` or, with neither, from the
-        Pyomo model's current values and data bounds (then the solution is loaded back).
+        """Solve the NLP once with cyipopt.
 
-        warm_duals: also start from the last usable solve's multipliers, shifted one
-        step forward in time (needs ``mdl.time_first_index``), with Ipopt's
-        warm_start_init_point.
+        With ``data`` or ``start``, the solve starts from ``start`` with the data held at
+        ``data``; with neither, from the Pyomo model's current values and data bounds
+        (then the solution is loaded back into the model).
+
+        Parameters
+        ----------
+        options : dict
+            Ipopt's options.
+        data : dict[str, np.ndarray] or None
+            Values of data variables by name, held by their bounds.
+        start : dict[str, np.ndarray] or None
+            Starting values of variables by name.
+        warm_duals : bool
+            Also start from the last usable solve's multipliers, shifted one step
+            forward in time (needs ``mdl.time_first_index``), with Ipopt's
+            warm_start_init_point.
+
+        Returns
+        -------
+        SolveResult
+            The outcome, with the point by variable where it is usable.
+
+        Raises
+        ------
+        ValueError
+            A data variable is not held at one value by its bounds.
         """
         t0 = time.perf_counter()
         from_model = data is None and start is None
@@ -410,11 +464,11 @@ class NlpSession:
         if not np.array_equal(held, self.ub[self.data_idx]):
             raise ValueError("a data variable is not held at one value by its bounds")
         self.callbacks.hold(held)
-        warm = warm_duals and self.duals is not None
-        problem = self._problem(options, warm)
+        duals = self.duals if warm_duals else None
+        problem = self._problem(options, duals is not None)
         kwargs = {}
-        if warm:
-            mult_g, z_l, z_u = self.duals
+        if duals is not None:
+            mult_g, z_l, z_u = duals
             kwargs = {
                 "lagrange": mult_g[self.con_shift],
                 "zl": z_l[self.var_shift],
@@ -470,9 +524,11 @@ class NlpSession:
         return problem
 
     def _scatter(self, values: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
-        """The NLP positions of the variables in ``values`` and the values that go there
-        (elements outside the NLP left out); the positions are worked out once per set
-        of names."""
+        """Return the NLP positions of the variables in ``values`` and their values there.
+
+        Elements outside the NLP are left out; the positions are worked out once per set
+        of names.
+        """
         names = tuple(values)
         plan = self._scatter_plans.get(names)
         if plan is None:
@@ -488,8 +544,10 @@ class NlpSession:
         return pos, np.concatenate(flat)[take]
 
     def _values(self, x: np.ndarray, given: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """The point ``x`` by variable; variables outside the NLP keep their ``given``
-        value (NaN without one)."""
+        """Return the point ``x`` by variable.
+
+        Variables outside the NLP keep their ``given`` value (NaN without one).
+        """
         out = {}
         for name, pos in self.positions.items():
             vals = x[np.maximum(pos, 0)]
@@ -530,19 +588,18 @@ def _shift_map(components: list, timed: set[str]) -> np.ndarray:
 
 
 class _Callbacks:
-    """The NLP's functions for Ipopt over its free variables, evaluated by the AMPL
-    solver library directly.
+    """The NLP's functions for Ipopt over its free variables, from the AMPL library.
 
-    The variables at ``held`` (the data, see :meth:`hold`) are not Ipopt's: the callbacks
-    put them into the full point themselves and leave their gradient, Jacobian and
-    Hessian entries out, which is what Ipopt's own ``fixed_variable_treatment
-    make_parameter`` would do with them as fixed variables. Ipopt's problem then keeps
-    the same bounds from solve to solve. Otherwise the functions are what PyNumero's
-    ``CyIpoptNLP`` gives (constraints as g(x) − rhs with the equalities' right-hand side
-    moved to the left, the lower triangle of the Hessian of the Lagrangian), with the
-    structures read once. Values are cached per point, and the Hessian is evaluated only
-    after the objective and constraints at the same point (the library reuses their
-    sweep). tests/unit/test_solver.py compares them with PyNumero's at random points.
+    The AMPL solver library evaluates them directly. The variables at ``held`` (the data, see
+    :meth:`hold`) are not Ipopt's: the callbacks put them into the full point themselves and
+    leave their gradient, Jacobian and Hessian entries out, which is what Ipopt's own
+    ``fixed_variable_treatment make_parameter`` would do with them as fixed variables. Ipopt's
+    problem then keeps the same bounds from solve to solve. Otherwise the functions are what
+    PyNumero's ``CyIpoptNLP`` gives (constraints as g(x) − rhs with the equalities' right-hand
+    side moved to the left, the lower triangle of the Hessian of the Lagrangian), with the
+    structures read once. Values are cached per point, and the Hessian is evaluated only after
+    the objective and constraints at the same point (the library reuses their sweep).
+    tests/unit/test_solver.py compares them with PyNumero's at random points.
     """
 
     def __init__(self, nlp, held: np.ndarray | None = None) -> None:
@@ -584,14 +641,16 @@ class _Callbacks:
         self._have: dict[str, object] = {}
 
     def hold(self, values: np.ndarray) -> None:
-        """The values of the held variables (in the order given at construction) for the
-        next evaluations."""
+        """Set the values of the held variables for the next evaluations.
+
+        The values are in the order of the positions given at construction.
+        """
         self._full[self.held] = values
         self._x[:] = np.nan  # every cached value is stale
         self._have = {}
 
     def full_point(self, x: np.ndarray) -> np.ndarray:
-        """The point over all the NLP's variables for free values ``x``."""
+        """Return the point over all the NLP's variables for free values ``x``."""
         out = self._full.copy()
         out[self.free] = x
         return out
@@ -646,8 +705,10 @@ class _Callbacks:
 
 
 class _Problem(_ProblemBase):
-    """An Ipopt problem over an NLP's :class:`_Callbacks` (solved again and again),
-    timing the callbacks of a solve (``callback_time_s``) and counting its iterations."""
+    """An Ipopt problem over an NLP's :class:`_Callbacks`, solved again and again.
+
+    It times the callbacks of a solve (``callback_time_s``) and counts its iterations.
+    """
 
     def __init__(self, cb: _Callbacks, lb: np.ndarray, ub: np.ndarray) -> None:
         self.cb = cb

@@ -9,9 +9,24 @@ STC_IRRADIANCE_W_M2 = 1000.0
 
 
 def pv_power_kw(solar_w_m2: np.ndarray, rated_kw: float) -> np.ndarray:
-    """P_pv = α · P_pv,rated with α = irradiance / 1000 W/m² [kW].
+    """Compute the paper's PV power P_pv = α · P_pv,rated with α = irradiance / 1000 W/m².
 
-    Negative irradiance is not physical and is not accepted here.
+    Parameters
+    ----------
+    solar_w_m2 : np.ndarray
+        Irradiance [W/m²], ≥ 0 (negative irradiance is not physical).
+    rated_kw : float
+        P_pv,rated at 1000 W/m² [kW].
+
+    Returns
+    -------
+    np.ndarray
+        PV power [kW].
+
+    Raises
+    ------
+    ValueError
+        An irradiance is negative.
     """
     solar = np.asarray(solar_w_m2, dtype=float)
     if np.any(solar < 0):
@@ -41,16 +56,67 @@ def pvwatts_power_kw(
     sky_model: str = "haydavies",
     mounting: str = "open_rack_glass_polymer",
 ) -> np.ndarray:
-    """AC power of a PV array by pvlib's PVWatts chain [kW].
+    """Compute the AC power of a PV array by pvlib's PVWatts chain.
 
-    times: when the sun's position is taken (hvacsim passes each step's midpoint),
-    time-zone aware; ghi/dni/dhi: global horizontal, direct normal and diffuse
-    horizontal irradiance [W/m²] — without dni and dhi, GHI is split by pvlib's Erbs
-    model; temp_air_c [°C]; wind_speed_m_s [m/s]. The chain: solar position (NREL SPA),
-    plane-of-array irradiance (``get_total_irradiance`` with ``sky_model``), the
-    physical incidence-angle modifier on the beam part, SAPM cell temperature,
-    PVWatts DC power with P_dc0 = rated_kw, DC losses ``losses_percent``, and the
-    PVWatts inverter of AC rating rated_kw / dc_ac_ratio.
+    The chain: solar position (NREL SPA), plane-of-array irradiance
+    (``get_total_irradiance`` with ``sky_model``), the physical incidence-angle modifier
+    on the beam part, SAPM cell temperature, PVWatts DC power with P_dc0 = rated_kw, DC
+    losses ``losses_percent``, and the PVWatts inverter of AC rating
+    rated_kw / dc_ac_ratio.
+
+    Parameters
+    ----------
+    times : pd.DatetimeIndex
+        When the sun's position is taken (hvacsim passes each step's midpoint),
+        time-zone aware.
+    ghi_w_m2 : np.ndarray
+        Global horizontal irradiance, one value per time [W/m²].
+    temp_air_c : np.ndarray
+        Air temperature [°C].
+    wind_speed_m_s : np.ndarray or float
+        Wind speed [m/s].
+    rated_kw : float
+        DC rating P_dc0 [kW].
+    tilt_deg : float
+        Tilt of the array from the horizontal [°].
+    azimuth_deg : float
+        Azimuth the array faces, clockwise from north [°].
+    latitude : float
+        Latitude of the site [°].
+    longitude : float
+        Longitude of the site [°].
+    altitude_m : float
+        Altitude of the site [m].
+    dni_w_m2 : np.ndarray or None
+        Direct normal irradiance [W/m²]; without it and ``dhi_w_m2``, GHI is split by
+        pvlib's Erbs model.
+    dhi_w_m2 : np.ndarray or None
+        Diffuse horizontal irradiance [W/m²]; given together with ``dni_w_m2``.
+    losses_percent : float
+        DC losses [%].
+    temp_coefficient_per_k : float
+        Temperature coefficient of the DC power [1/K].
+    dc_ac_ratio : float
+        DC rating over AC rating [-].
+    inverter_efficiency : float
+        Nominal inverter efficiency [-].
+    albedo : float
+        Ground albedo [-].
+    sky_model : str
+        pvlib's sky-diffuse model for ``get_total_irradiance``.
+    mounting : str
+        The SAPM cell-temperature parameters of the mounting.
+
+    Returns
+    -------
+    np.ndarray
+        AC power of each time [kW], within [0, AC rating].
+
+    Raises
+    ------
+    ValueError
+        Times without a time zone, GHI not one value per time, a negative irradiance,
+        only one of DNI and DHI, or a non-finite power.
     """
     import pvlib
 

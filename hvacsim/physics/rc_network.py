@@ -63,9 +63,25 @@ def continuous_model(
 ) -> ContinuousModel:
     """Build A_c, B_c, E_c, C from the network's parameters.
 
-    capacitance_j_per_k: C_i of each node [J/K]; resistances_k_per_w: (node, node or
-    'outdoor', R) [K/W]; solar_aperture_m2: a_i [m²]; internal_gain_fraction: f_i [-];
-    zones: the nodes that receive supply air; cp_air_j_per_kg_k: c_a [J/(kg K)].
+    Parameters
+    ----------
+    capacitance_j_per_k : dict[str, float]
+        C_i of each node [J/K]; its order is the order of the nodes.
+    resistances_k_per_w : list[tuple[str, str, float]]
+        (node, node or 'outdoor', R) [K/W].
+    solar_aperture_m2 : dict[str, float]
+        a_i of the nodes that receive irradiance [m²].
+    internal_gain_fraction : dict[str, float]
+        f_i of the nodes that receive internal gains [-].
+    zones : list[str]
+        The nodes that receive supply air.
+    cp_air_j_per_kg_k : float
+        c_a [J/(kg K)].
+
+    Returns
+    -------
+    ContinuousModel
+        The network's matrices.
     """
     names = tuple(capacitance_j_per_k)
     idx = {n: i for i, n in enumerate(names)}
@@ -99,11 +115,22 @@ def continuous_model(
 
 
 def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
-    """Zero-order hold: A = e^{A_c τ}, [B E] = ∫₀^τ e^{A_c s} ds [B_c E_c].
+    """Discretise with a zero-order hold: A = e^{A_c τ}, [B E] = ∫₀^τ e^{A_c s} ds [B_c E_c].
 
     Computed with one matrix exponential of the augmented matrix
     [[A_c, B_c, E_c], [0, 0, 0]] · τ, whose top row blocks are A, B and E.
-    dt_s: step τ [s].
+
+    Parameters
+    ----------
+    model : ContinuousModel
+        The continuous-time network.
+    dt_s : float
+        The step τ [s].
+
+    Returns
+    -------
+    DiscreteModel
+        The model over one step.
     """
     n = model.a.shape[0]
     inputs = np.hstack([model.b, model.e])
@@ -125,11 +152,24 @@ def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
 
 
 def step_state(model: DiscreteModel, x: np.ndarray, v: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """One step x⁺ = A x + B v + E d.
+    """Advance the state by one step, x⁺ = A x + B v + E d.
 
-    x: node temperatures [°C]; v: the room input of each zone, u∘(T_s − y) for the supply
-    air (:meth:`hvacsim.components.air_handler.AirHandler.room_input`) [kg/s·K];
-    d: [outdoor temperature °C, irradiance W/m², internal gains W].
+    Parameters
+    ----------
+    model : DiscreteModel
+        The discretised network.
+    x : np.ndarray
+        Node temperatures [°C].
+    v : np.ndarray
+        The room input of each zone, u∘(T_s − y) for the supply air
+        (:meth:`hvacsim.components.air_handler.AirHandler.room_input`) [kg/s·K].
+    d : np.ndarray
+        Disturbances [outdoor temperature °C, irradiance W/m², internal gains W].
+
+    Returns
+    -------
+    np.ndarray
+        Node temperatures one step later [°C].
     """
     return model.a @ x + model.b @ v + model.e @ d
 
@@ -142,9 +182,11 @@ def time_constants_s(model: ContinuousModel) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Pruning:
-    """What :func:`pruned` left out: per matrix, the entries kept and dropped and the
-    largest dropped one relative to its reference (the largest |A|, or the largest entry
-    of the same column of B or E)."""
+    """What :func:`pruned` left out of each matrix.
+
+    Per matrix: the entries kept and dropped and the largest dropped one relative to its
+    reference (the largest |A|, or the largest entry of the same column of B or E).
+    """
 
     tolerance: float
     kept: dict[str, int]
@@ -152,6 +194,7 @@ class Pruning:
     largest_dropped: dict[str, float]
 
     def summary(self) -> str:
+        """Describe in one line the entries kept and dropped of each matrix."""
         return ", ".join(
             f"{m}: {self.kept[m]} of {self.kept[m] + self.dropped[m]} entries kept"
             + (
@@ -164,7 +207,7 @@ class Pruning:
 
 
 def pruned(model: DiscreteModel, tolerance: float) -> tuple[DiscreteModel, Pruning]:
-    """The model with the negligible entries of A, B and E set to 0.
+    """Set the negligible entries of A, B and E to 0.
 
     The exact A = e^{A_c τ} couples every node to every other (it is dense although the
     network is sparse), but the coupling decays with the distance in the network, most
@@ -172,6 +215,23 @@ def pruned(model: DiscreteModel, tolerance: float) -> tuple[DiscreteModel, Pruni
     when |A_ij| < tolerance · max |A|; an entry of B or E when it is below tolerance times
     the largest magnitude in its column (each column has its own unit). tolerance 0
     keeps the model as it is.
+
+    Parameters
+    ----------
+    model : DiscreteModel
+        The discretised network.
+    tolerance : float
+        The relative magnitude below which an entry is dropped [-], ≥ 0.
+
+    Returns
+    -------
+    tuple[DiscreteModel, Pruning]
+        The pruned model and what was left out.
+
+    Raises
+    ------
+    ValueError
+        ``tolerance`` is negative.
     """
     if tolerance < 0:
         raise ValueError(f"tolerance must be ≥ 0, got {tolerance}")
@@ -185,4 +245,5 @@ def pruned(model: DiscreteModel, tolerance: float) -> tuple[DiscreteModel, Pruni
         dropped[name] = int(small.sum())
         rel = np.abs(m) / np.where(ref > 0, ref, 1.0)[None, :]
         largest[name] = float(rel[small].max()) if small.any() else 0.0
-    return replace(model, **out), Pruning(tolerance, kept, dropped, largest)
+    pruning = Pruning(tolerance, kept, dropped, largest)
+    return replace(model, a=out["a"], b=out["b"], e=out["e"]), pruning
