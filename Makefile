@@ -174,13 +174,13 @@ bench-year:
 # ruff: style, imports and numpydoc docstrings (pyproject.toml [tool.ruff]);
 # mypy: types of hvacsim/ ([tool.mypy]). Both come with the dev extra.
 lint:
-	$(VENV)/bin/ruff check hvacsim tests
-	$(VENV)/bin/ruff format --check hvacsim tests
+	$(VENV)/bin/ruff check hvacsim tests examples
+	$(VENV)/bin/ruff format --check hvacsim tests examples
 	$(VENV)/bin/mypy
 
 format:
-	$(VENV)/bin/ruff format hvacsim tests
-	$(VENV)/bin/ruff check --fix hvacsim tests
+	$(VENV)/bin/ruff format hvacsim tests examples
+	$(VENV)/bin/ruff check --fix hvacsim tests examples
 
 clean-build:
 	rm -f $(PYNUMERO_LIB)

@@ -115,7 +115,7 @@ class Disturbance:
     pv_kw: float
 
     def thermal(self) -> np.ndarray:
-        """D = [T_out °C, I_sol W/m², Q_int W], the RC network's disturbance vector."""
+        """Return the RC network's disturbance vector d = [T_out °C, I_sol W/m², Q_int W]."""
         return np.array([self.outdoor_temp_c, self.solar_w_m2, self.internal_gain_w])
 
 
