@@ -33,6 +33,7 @@ __all__ = [
     "make_controller",
     "make_estimator",
     "prediction_structure",
+    "predictive_parts",
     "register_controller",
 ]
 
@@ -98,6 +99,16 @@ def prediction_structure(scenario: Scenario, structure: Structure) -> Structure:
             pruning.summary(),
         )
     return replace(structure, thermal=thermal)
+
+
+def predictive_parts(scenario: Scenario, structure: Structure) -> tuple[Structure, Estimator]:
+    """Return what a model-based controller predicts with, and its estimator.
+
+    The structure is :func:`prediction_structure` of the plant's; the estimator
+    (:func:`make_estimator`) works on that structure's RC model.
+    """
+    st = prediction_structure(scenario, structure)
+    return st, make_estimator(scenario, st)
 
 
 def make_estimator(scenario: Scenario, structure: Structure) -> Estimator:

@@ -149,22 +149,22 @@ def operating_room_temp_c(scenario: Scenario, structure: Structure) -> np.ndarra
 def make_linear_mpc(
     scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
 ) -> LinearMPC:
-    """Build the linear MPC of a scenario, predicting with :func:`prediction_structure`.
+    """Build the linear MPC of a scenario (:func:`hvacsim.controllers.predictive_parts`).
 
     ``solver`` replaces the configured one (tests).
     """
-    from hvacsim.controllers import make_estimator, prediction_structure
+    from hvacsim.controllers import predictive_parts
 
     cfg = scenario.controller
-    structure = prediction_structure(scenario, structure)
+    st, estimator = predictive_parts(scenario, structure)
     if solver is None:
         solver = IpoptSolver(cfg.solver.name, {**LP_OPTIONS, **cfg.solver.options})
     return LinearMPC(
-        structure,
+        st,
         solver,
-        flow_kg_s=operating_flow_kg_s(scenario, structure),
-        room_temp_c=operating_room_temp_c(scenario, structure),
+        flow_kg_s=operating_flow_kg_s(scenario, st),
+        room_temp_c=operating_room_temp_c(scenario, st),
         outdoor_temp_c=cfg.linearisation.outdoor_temp_c,
         warm_start=cfg.warm_start,
-        estimator=make_estimator(scenario, structure),
+        estimator=estimator,
     )

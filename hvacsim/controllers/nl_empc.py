@@ -197,19 +197,16 @@ class NLEMPC(RecedingHorizonMPC):
 def make_nl_empc(
     scenario: Scenario, structure: Structure, solver: IpoptSolver | None = None
 ) -> NLEMPC:
-    """Build the NL-EMPC of a scenario, predicting with :func:`prediction_structure`.
+    """Build the NL-EMPC of a scenario (:func:`hvacsim.controllers.predictive_parts`).
 
     ``solver`` replaces the configured one (tests).
     """
-    from hvacsim.controllers import make_estimator, prediction_structure
+    from hvacsim.controllers import predictive_parts
 
-    cfg = scenario.controller
-    st = prediction_structure(scenario, structure)
+    cfg = scenario.controller.solver
+    st, estimator = predictive_parts(scenario, structure)
     if solver is None:
         solver = IpoptSolver(
-            cfg.solver.name,
-            cfg.solver.options,
-            reuse_nlp=cfg.solver.reuse_nlp,
-            warm_options=cfg.solver.warm_options,
+            cfg.name, cfg.options, reuse_nlp=cfg.reuse_nlp, warm_options=cfg.warm_options
         )
-    return NLEMPC(st, solver, warm_start=cfg.warm_start, estimator=make_estimator(scenario, st))
+    return NLEMPC(st, solver, scenario.controller.warm_start, estimator)

@@ -284,53 +284,10 @@ def start_values(
 
     out = mpc_model.start_values(st, data, x0, guess, cold_temps=rollout)
     out["pcurt"] = np.minimum(out["pcurt"], data.pv_kw)
-    fan, chiller = tangent_powers(lm, st, out["u"], out["x"], data.disturbances)
+    fan, chiller = mpc_model.hvac_powers(st, out["u"], out["x"], data.disturbances, lm)
     out["ph"] = np.minimum(np.maximum(0.0, fan + chiller), st.air_handler.power_max_kw)
     mpc_model.start_grid(st, data, out, mpc_model.net_power_kw(st, data, out, out["ph"]))
     return out
-
-
-def tangent_powers(
-    lm: LinearisedModel,
-    st: Structure,
-    flows: np.ndarray,
-    temps: np.ndarray,
-    disturbances: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Return the tangent fan and chiller power of each step.
-
-    These are the expressions ``fan`` and ``chiller`` of :func:`build_model`.
-
-    Parameters
-    ----------
-    lm : LinearisedModel
-        The linearised model.
-    st : Structure
-        The prediction structure.
-    flows : np.ndarray
-        Supply-air flows, W × zones [kg/s].
-    temps : np.ndarray
-        Node temperatures, (W+1) × nodes; step k uses row k [°C].
-    disturbances : np.ndarray
-        Disturbances, W × 3 (outdoor temperature [°C], irradiance [W/m²], gains [W]).
-
-    Returns
-    -------
-    tuple[np.ndarray, np.ndarray]
-        Tangent fan and chiller power of each step [kW].
-
-    Raises
-    ------
-    ValueError
-        ``flows`` is not an array of steps × zones.
-    """
-    flows = np.asarray(flows, dtype=float)
-    rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
-    t_out = np.asarray(disturbances)[:, T_OUT]
-    fan, chiller = lm.fan_power_kw(flows), lm.chiller_power_kw(flows, rooms, t_out)
-    if not (isinstance(fan, np.ndarray) and isinstance(chiller, np.ndarray)):
-        raise ValueError(f"flows must be steps × zones, got an array of shape {flows.shape}")
-    return fan, chiller
 
 
 def plan_powers(lm: LinearisedModel) -> mpc_model.PlanPowers:
@@ -349,7 +306,7 @@ def plan_powers(lm: LinearisedModel) -> mpc_model.PlanPowers:
     """
 
     def powers(st: Structure, values: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        fan, chiller = tangent_powers(lm, st, values["u"], values["x"], values["d"])
+        fan, chiller = mpc_model.hvac_powers(st, values["u"], values["x"], values["d"], lm)
         return fan, chiller, np.array(values["ph"], dtype=float)
 
     return powers

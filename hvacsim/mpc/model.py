@@ -16,6 +16,7 @@ not paid for again).
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pyomo.environ as pyo
@@ -472,11 +473,16 @@ def battery_power_kw(st: Structure, values: dict) -> np.ndarray:
 
 
 def hvac_powers(
-    st: Structure, flows: np.ndarray, temps: np.ndarray, disturbances: np.ndarray
+    st: Structure,
+    flows: np.ndarray,
+    temps: np.ndarray,
+    disturbances: np.ndarray,
+    equipment: Any = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Return the model's fan and chiller power of each step.
 
-    These are the expressions ``fan`` and ``chiller`` of :func:`build_model`.
+    These are the expressions ``fan`` and ``chiller`` of :func:`build_model` (or of
+    :func:`hvacsim.mpc.linear_model.build_model` with a linearised model as ``equipment``).
 
     Parameters
     ----------
@@ -488,6 +494,10 @@ def hvac_powers(
         Node temperatures, (W+1) × nodes; step k uses row k [°C].
     disturbances : np.ndarray
         Disturbances, W × 3 (outdoor temperature [°C], irradiance [W/m²], gains [W]).
+    equipment
+        What gives the powers, with ``fan_power_kw(flows)`` and
+        ``chiller_power_kw(flows, rooms, outdoor_temps)``: ``st.air_handler`` (None, the
+        default) or a :class:`~hvacsim.mpc.linear_model.LinearisedModel` (its tangents).
 
     Returns
     -------
@@ -495,10 +505,12 @@ def hvac_powers(
         Fan and chiller power of each step [kW].
     """
     flows = np.asarray(flows, dtype=float)
+    if flows.ndim != 2:
+        raise ValueError(f"flows must be steps × zones, found shape {flows.shape}")
     rooms = np.asarray(temps, dtype=float)[: len(flows), st.thermal.zone_index]
-    ahu = st.air_handler
-    fan = ahu.fan_power_kw(flows)
-    chiller = ahu.chiller_power_kw(flows, rooms, np.asarray(disturbances)[:, T_OUT])
+    eq = st.air_handler if equipment is None else equipment
+    fan = eq.fan_power_kw(flows)
+    chiller = eq.chiller_power_kw(flows, rooms, np.asarray(disturbances)[:, T_OUT])
     return np.asarray(fan, dtype=float), np.asarray(chiller, dtype=float)
 
 
