@@ -41,10 +41,11 @@ venv:
 	$(PY) -m pip install -q -e '.[dev]'
 
 # PyNumero's ASL interface, built from the sources that the installed Pyomo ships,
-# against Debian's AMPL solver library; installed inside the virtual environment.
+# against Debian's AMPL solver library; installed inside the virtual environment. Built
+# again only when pyproject.toml (which pins Pyomo) is newer than the library.
 pynumero: $(PYNUMERO_LIB)
 
-$(PYNUMERO_LIB): venv
+$(PYNUMERO_LIB): pyproject.toml | venv
 	@set -e; \
 	src=$$($(PY) -c 'import os, pyomo.contrib.pynumero as p; print(os.path.join(os.path.dirname(p.__file__), "src"))'); \
 	asl_lib=$$(ls /usr/lib/*/libamplsolver.so /usr/lib/libamplsolver.so 2>/dev/null | head -1); \

@@ -2,8 +2,10 @@
 
 The ``cyipopt-wheels`` wheel (hvacsim's declared dependency) bundles Ipopt 3.14.11 /
 MUMPS 5.5.1 / OpenBLAS 0.3.15; CasADi 3.8.2 ships its own Ipopt 3.14.19 / MUMPS 5.8.2,
-against which `make install` builds the cyipopt that hvacsim then uses. This script
-imports cyipopt before hvacsim, so it gets cyipopt-wheels' build, takes the paper day's
+against which `make install` builds the cyipopt that hvacsim then uses, installed in place
+of cyipopt-wheels' own. This script therefore needs an environment that has cyipopt-wheels'
+own build (e.g. a venv with `pip install -e . casadi==3.8.2` and no `make install`), and
+refuses to run where the imported cyipopt is CasADi's Ipopt. It takes the paper day's
 step-0 problem as the CasADi peer writes it (benchmarks/peers.py), and solves it cold,
 with the same options, through
 
@@ -36,7 +38,15 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     warnings.filterwarnings("ignore")
     import casadi as ca
-    import cyipopt  # before hvacsim: cyipopt-wheels' build (hvacsim/__init__.py)
+    import cyipopt
+
+    if tuple(cyipopt.IPOPT_VERSION) != (3, 14, 11):
+        print(
+            f"cyipopt here runs Ipopt {'.'.join(map(str, cyipopt.IPOPT_VERSION))}, not "
+            "cyipopt-wheels' own 3.14.11: run this in an environment without `make install`'s "
+            "build (see the docstring)"
+        )
+        return 2
 
     from benchmarks.peers import CasadiEMPC
     from hvacsim.mpc.solver import ensure_pynumero
