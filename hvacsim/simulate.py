@@ -15,6 +15,7 @@ import numpy as np
 
 from hvacsim.components.air_handler import AirHandler
 from hvacsim.controllers import Controller, make_controller
+from hvacsim.errors import HvacsimError
 from hvacsim.kpis import billing_periods
 from hvacsim.physics import rc_network
 from hvacsim.plants import Plant, make_plant
@@ -22,7 +23,11 @@ from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
 from hvacsim.scenario import Scenario
 from hvacsim.system import Decision, Disturbance, Measurement, Meter, Plan, StepData, Structure
 
-__all__ = ["ClosedLoop", "StepRecord", "structure_of", "thermal_model"]
+__all__ = ["CHECKPOINT_FORMAT", "ClosedLoop", "StepRecord", "structure_of", "thermal_model"]
+
+# what a checkpoint holds; 2: the measurement, plant.* and controller.* (with the plant,
+# estimator and controller protocols)
+CHECKPOINT_FORMAT = 2
 
 log = logging.getLogger(__name__)
 
@@ -202,14 +207,31 @@ class ClosedLoop:
 
     def checkpoint(self) -> dict[str, np.ndarray]:
         """Everything the loop needs to continue from the current step, as arrays."""
-        out = {"k": np.asarray(self.k), "grid_kw": np.asarray(self.grid_kw, dtype=float)}
+        out = {
+            "format": np.asarray(CHECKPOINT_FORMAT),
+            "k": np.asarray(self.k),
+            "grid_kw": np.asarray(self.grid_kw, dtype=float),
+        }
         out.update({f"measurement.{k}": v for k, v in _measurement_arrays(self.measurement)})
         out.update({f"plant.{k}": v for k, v in self.plant.checkpoint().items()})
         out.update({f"controller.{k}": v for k, v in self.controller.checkpoint().items()})
         return out
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
-        """Continue from a :meth:`checkpoint` of a loop built from the same scenario."""
+        """Continue from a :meth:`checkpoint` of a loop built from the same scenario.
+
+        Raises
+        ------
+        HvacsimError
+            If the checkpoint was written in another format (an earlier hvacsim).
+        """
+        found = int(saved["format"]) if "format" in saved else 1
+        if found != CHECKPOINT_FORMAT:
+            raise HvacsimError(
+                f"the checkpoint was written by another version of hvacsim (format {found}, "
+                f"this one reads {CHECKPOINT_FORMAT}); run the scenario again instead of "
+                "resuming it"
+            )
         self.k = int(saved["k"])
         self.grid_kw = [float(g) for g in np.atleast_1d(saved["grid_kw"])]
         if len(self.grid_kw) != self.k:

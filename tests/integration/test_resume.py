@@ -124,3 +124,25 @@ def test_checkpoint_round_trips_exactly(scenarios_dir, tmp_path):
     assert ra.decision.iterations == rb.decision.iterations
     np.testing.assert_array_equal(ra.decision.control.flow_kg_s, rb.decision.control.flow_kg_s)
     assert ra.decision.objective == rb.decision.objective
+
+
+def test_a_checkpoint_of_another_format_is_refused_clearly(scenarios_dir, tmp_path):
+    """A run interrupted under an earlier hvacsim (checkpoint without the measurement,
+    plant.* and controller.* parts) gets a message and exit 2, not a traceback."""
+    from typer.testing import CliRunner
+
+    from hvacsim.cli import app
+    from hvacsim.simulate import ClosedLoop
+
+    sc = load_scenario(scenarios_dir / "smoke.yaml", ["controller.kind=thermostat"])
+    out = tmp_path / "run"
+    run_scenario(sc, out, plots=False)
+    (out / results.KPIS).unlink()  # as if interrupted
+    loop = ClosedLoop(sc)
+    loop.advance()
+    old = {"k": np.asarray(1), "temps_c": loop.measurement.node_temps_c, "grid_kw": [0.0]}
+    results.write_checkpoint(out, old)
+    r = CliRunner().invoke(app, ["run", "--resume", str(out)])
+    assert r.exit_code == 2, r.output
+    assert "another version of hvacsim (format 1" in r.output
+    assert "Traceback" not in r.output
