@@ -16,10 +16,10 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from hvacsim.components.pv import PVWeather
 from hvacsim.errors import DataError
 from hvacsim.io.epw import EpwLocation, read_epw_steps
 from hvacsim.io.timeseries import read_csv_series
-from hvacsim.physics import pv as pv_model
 from hvacsim.physics import schedule, weather
 from hvacsim.scenario import Scenario, parse_clock
 
@@ -209,84 +209,14 @@ def build_profiles(scenario: Scenario) -> Profiles:
                 truth.loc[neg, col] = 0.0
 
     pv = scenario.pv
-    if pv is None or (pv.rated_kw == 0 and pv.csv is None):
+    if pv is None:
         fc["pv_kw"] = truth["pv_kw"] = 0.0
-    elif pv.csv is not None:
-        profile = read_csv_series(pv.csv, ["pv_kw"], index[:-1], step, "pv.csv")["pv_kw"]
-        _non_negative(profile, pv.csv, "pv.csv", "pv_kw")
+    elif pv.profile_csv is not None:
+        csv = pv.profile_csv
+        profile = read_csv_series(csv, ["pv_kw"], index[:-1], step, "pv.csv")["pv_kw"]
+        _non_negative(profile, csv, "pv.csv", "pv_kw")
         fc["pv_kw"] = truth["pv_kw"] = profile.reindex(index)
-    elif pv.model == "pvwatts":
-        fc["pv_kw"], truth["pv_kw"] = _pvwatts(scenario, fc, truth, met, epw_location, step)
     else:
-        fc["pv_kw"] = pv_model.pv_power_kw(fc["solar_w_m2"].fillna(0.0), pv.rated_kw)
-        truth["pv_kw"] = pv_model.pv_power_kw(truth["solar_w_m2"].fillna(0.0), pv.rated_kw)
-        fc.loc[fc["solar_w_m2"].isna(), "pv_kw"] = np.nan
-        truth.loc[truth["solar_w_m2"].isna(), "pv_kw"] = np.nan
+        weather_pv = PVWeather(fc, truth, met, step, epw_location)
+        fc["pv_kw"], truth["pv_kw"] = pv.profiles_kw(weather_pv)
     return Profiles(index, occupied, lo, hi, price, fc, truth, clipped, fraction)
-
-
-def _pvwatts(
-    scenario: Scenario,
-    fc: pd.DataFrame,
-    truth: pd.DataFrame,
-    met: pd.DataFrame,
-    epw_location: EpwLocation | None,
-    step: pd.Timedelta,
-) -> tuple[np.ndarray, np.ndarray]:
-    """PV power of the forecast and of the truth by pvlib's PVWatts chain [kW].
-
-    The sun's position is taken at each step's midpoint. Without DNI/DHI in the weather
-    (built-in profile, CSV without them) GHI is split by Erbs; with them, the truth's
-    components are the forecast's scaled by the true over the forecast GHI (all diffuse
-    where the forecast GHI is zero), so that DNI·cos z + DHI follows the true GHI.
-    """
-    pv = scenario.pv
-    loc = pv.location
-    if loc is not None:
-        lat, lon, alt = loc.latitude, loc.longitude, loc.altitude_m
-    else:  # the schema allows this only with an EPW file
-        lat, lon, alt = epw_location.latitude, epw_location.longitude, epw_location.altitude_m
-    has_parts = "dni_w_m2" in met and "dhi_w_m2" in met
-    wind = met["wind_speed_m_s"] if "wind_speed_m_s" in met else None
-    ok = fc[["solar_w_m2", "outdoor_temp_c"]].notna().all(axis=1).to_numpy().copy()
-    ok &= truth[["solar_w_m2", "outdoor_temp_c"]].notna().all(axis=1).to_numpy()
-    times = fc.index[ok] + step / 2
-    kw = dict(
-        rated_kw=pv.rated_kw,
-        tilt_deg=pv.tilt_deg,
-        azimuth_deg=pv.azimuth_deg,
-        latitude=lat,
-        longitude=lon,
-        altitude_m=alt,
-        losses_percent=pv.losses_percent,
-        temp_coefficient_per_k=pv.temp_coefficient_per_k,
-        dc_ac_ratio=pv.dc_ac_ratio,
-        inverter_efficiency=pv.inverter_efficiency,
-        albedo=pv.albedo,
-        sky_model=pv.sky_model,
-        mounting=pv.mounting,
-    )
-    wind_ok = pv.wind_speed_m_s if wind is None else wind.to_numpy(float)[ok]
-    out = []
-    for frame in (fc, truth):
-        ghi = frame["solar_w_m2"].to_numpy(float)[ok]
-        dni = dhi = None
-        if has_parts:
-            g0 = fc["solar_w_m2"].to_numpy(float)[ok]
-            d0n, d0h = met["dni_w_m2"].to_numpy(float)[ok], met["dhi_w_m2"].to_numpy(float)[ok]
-            ratio = np.divide(ghi, g0, out=np.zeros_like(ghi), where=g0 > 0)
-            dni = np.where(g0 > 0, d0n * ratio, 0.0)
-            dhi = np.where(g0 > 0, d0h * ratio, ghi)
-        power = pv_model.pvwatts_power_kw(
-            times,
-            ghi,
-            frame["outdoor_temp_c"].to_numpy(float)[ok],
-            wind_ok,
-            dni_w_m2=dni,
-            dhi_w_m2=dhi,
-            **kw,
-        )
-        full = np.full(len(frame), np.nan)
-        full[ok] = power
-        out.append(full)
-    return out[0], out[1]

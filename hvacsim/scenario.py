@@ -36,6 +36,8 @@ from pydantic import (
 from pydantic_core import ErrorDetails
 
 from hvacsim.components.battery import PaperBattery, SplitBattery
+from hvacsim.components.pv import PaperPV, PVWattsPV
+from hvacsim.datafile import DATA_FILE, DataFile
 from hvacsim.errors import KeyedError, ScenarioError
 
 log = logging.getLogger(__name__)
@@ -47,24 +49,6 @@ PosFloat = Annotated[float, Field(gt=0)]
 NonNegFloat = Annotated[float, Field(ge=0)]
 Fraction = Annotated[float, Field(ge=0, le=1)]
 
-
-class DataFileMarker:
-    """Mark of a scenario field whose value names a data file.
-
-    The value is a path, relative to the scenario file in YAML and absolute once loaded.
-    :func:`data_file_keys` finds the marked fields; the loader's and the sweep's path
-    resolution, the sweep's scenario hash and the files sent to remote workers all
-    follow it.
-    """
-
-    def __repr__(self) -> str:
-        """Name the marker as it is imported."""
-        return "DATA_FILE"
-
-
-DATA_FILE = DataFileMarker()
-DataFile = Annotated[str, DATA_FILE]
-"""A path to a data file (CSV, EPW): give a field this type to make it one."""
 
 _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
 
@@ -532,121 +516,38 @@ class LoadsConfig(_Model):
         return self
 
 
-class LocationConfig(_Model):
-    """A site on the globe."""
-
-    latitude: Annotated[float, Field(ge=-90, le=90)] = Field(
-        description="latitude, north positive [degrees]"
-    )
-    longitude: Annotated[float, Field(ge=-180, le=180)] = Field(
-        description="longitude, east positive [degrees]"
-    )
-    altitude_m: Annotated[float, Field(ge=-500, le=9000)] = Field(
-        0.0, description="altitude above sea level [m]"
-    )
-
-
-SAPM_MOUNTINGS = (
-    "open_rack_glass_glass",
-    "close_mount_glass_glass",
-    "open_rack_glass_polymer",
-    "insulated_back_glass_polymer",
-)
-
-
-class PVConfig(_Model):
-    """PV generation: the paper's α·P_rated (model paper), pvlib's PVWatts chain from
-    the irradiance components (model pvwatts) or a measured profile (csv)."""
-
-    rated_kw: NonNegFloat = Field(
-        description="P_pv,rated: DC nameplate power at 1000 W/m2 and 25 °C cells [kW]"
-    )
-    csv: DataFile | None = Field(
-        None, description="CSV with columns time, pv_kw: a PV power profile used instead of α"
-    )
-    model: Literal["paper", "pvwatts"] = Field(
-        "paper",
-        description="paper: P_pv = GHI/1000 W/m2 · rated_kw; pvwatts: pvlib's solar position, "
-        "transposition to the array plane, cell temperature, PVWatts DC, losses and inverter",
-    )
-    tilt_deg: Annotated[float, Field(ge=0, le=90)] | None = Field(
-        None, description="pvwatts: array tilt from horizontal [degrees]"
-    )
-    azimuth_deg: Annotated[float, Field(ge=0, lt=360)] | None = Field(
-        None,
-        description="pvwatts: array azimuth, clockwise from north (180 = south) [degrees]",
-    )
-    location: LocationConfig | None = Field(
-        None, description="pvwatts: site of the array; null: the EPW file's LOCATION"
-    )
-    losses_percent: Annotated[float, Field(ge=0, lt=100)] = Field(
-        14.08,
-        description="pvwatts: DC system losses (soiling, wiring, mismatch, …; pvlib's "
-        "pvwatts_losses() default is 14.08) [%]",
-    )
-    temp_coefficient_per_k: Annotated[float, Field(ge=-0.02, le=0)] = Field(
-        -0.0037, description="pvwatts: gamma_pdc, relative DC power change per K [1/K]"
-    )
-    dc_ac_ratio: Annotated[float, Field(gt=0, le=3)] = Field(
-        1.2, description="pvwatts: DC nameplate over inverter AC rating [-]"
-    )
-    inverter_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
-        0.96, description="pvwatts: nominal inverter efficiency [-]"
-    )
-    albedo: Fraction = Field(0.2, description="pvwatts: ground reflectance [-]")
-    sky_model: Literal["isotropic", "haydavies", "perez"] = Field(
-        "haydavies", description="pvwatts: sky-diffuse transposition model of pvlib"
-    )
-    mounting: Literal[SAPM_MOUNTINGS] = Field(  # type: ignore[valid-type]
-        "open_rack_glass_polymer",
-        description="pvwatts: SAPM cell-temperature parameters of pvlib",
-    )
-    wind_speed_m_s: NonNegFloat = Field(
-        1.0,
-        description="pvwatts: wind speed for the cell temperature when the weather has none "
-        "(built-in, CSV without wind_speed_m_s) [m/s]",
-    )
-
-    @model_validator(mode="after")
-    def _model_keys(self) -> PVConfig:
-        if self.model == "paper":
-            bad = set(PV_PVWATTS_ONLY) & self.model_fields_set
-            if bad:
-                raise KeyedError(
-                    sorted(bad)[0],
-                    f"{sorted(bad)} apply to pv.model 'pvwatts' only (pv.model is 'paper')",
-                )
-        else:
-            if self.csv is not None:
-                raise KeyedError(
-                    "csv", "a PV profile from csv replaces the model; give model 'paper' with csv"
-                )
-            for key in ("tilt_deg", "azimuth_deg"):
-                if getattr(self, key) is None:
-                    raise KeyedError(key, f"pv.model 'pvwatts' needs {key}")
-        return self
-
-
-PV_PVWATTS_ONLY = tuple(k for k in PVConfig.model_fields if k not in ("rated_kw", "csv", "model"))
-
 # the error type of a tagged union whose `model` key names no member
 UNKNOWN_MODEL = "unknown_model"
 
 
-def _battery_model(value: Any) -> str | None:
-    """The battery model a ``battery:`` mapping names ('paper' if it names none)."""
+def _model_named(value: Any) -> Any:
+    """Return the model that a ``battery:`` or ``pv:`` mapping names ('paper' if none).
+
+    A value that is no mapping goes to the default model too, whose validation then says
+    that a mapping was expected (rather than that the model is unknown).
+    """
     if isinstance(value, dict):
         return value.get("model", "paper")
-    return getattr(value, "model", None)
+    return getattr(value, "model", "paper")
 
 
 # the battery: one class per model (hvacsim.components.battery), chosen by `model`
 BatteryConfig = Annotated[
     Annotated[PaperBattery, Tag("paper")] | Annotated[SplitBattery, Tag("split")],
     Discriminator(
-        _battery_model,
+        _model_named,
         custom_error_type=UNKNOWN_MODEL,
         custom_error_message="expected battery model 'paper' or 'split'",
+    ),
+]
+
+# PV generation: one class per model (hvacsim.components.pv), chosen by `model`
+PVConfig = Annotated[
+    Annotated[PaperPV, Tag("paper")] | Annotated[PVWattsPV, Tag("pvwatts")],
+    Discriminator(
+        _model_named,
+        custom_error_type=UNKNOWN_MODEL,
+        custom_error_message="expected pv.model 'paper' or 'pvwatts'",
     ),
 ]
 
@@ -859,12 +760,7 @@ class Scenario(_Model):
     @model_validator(mode="after")
     def _data_sources(self) -> Scenario:
         pv = self.pv
-        if (
-            pv is not None
-            and pv.model == "pvwatts"
-            and pv.location is None
-            and self.weather.epw is None
-        ):
+        if isinstance(pv, PVWattsPV) and pv.location is None and self.weather.epw is None:
             raise KeyedError(
                 "pv.location",
                 "pv.model 'pvwatts' needs pv.location {latitude, longitude, altitude_m} "
@@ -909,11 +805,7 @@ class Scenario(_Model):
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data with every default filled in (what scenario.resolved.yaml holds)."""
-        data = self.model_dump(mode="python")
-        if self.pv is not None and self.pv.model == "paper":  # nor pvwatts' parameters
-            for key in PV_PVWATTS_ONLY:
-                data["pv"].pop(key)
-        return data
+        return self.model_dump(mode="python")
 
 
 # ------------------------------------------------------------------------ loading

@@ -10,8 +10,8 @@ import pandas as pd
 import pytest
 from numpy.testing import assert_allclose
 
+from hvacsim.components.pv import LocationConfig, PVWattsPV
 from hvacsim.errors import DataError
-from hvacsim.physics.pv import pvwatts_power_kw
 from hvacsim.profiles import build_profiles
 from hvacsim.scenario import load_scenario
 
@@ -127,18 +127,15 @@ def test_weather_csv_components_feed_pvwatts(tmp_path):
     prof = build_profiles(sc)
     idx = prof.index[:-1]
     n = len(idx)
-    ref = pvwatts_power_kw(
+    pv = PVWattsPV(model="pvwatts", rated_kw=4.0, tilt_deg=10.0, azimuth_deg=180.0)
+    ref = pv.power_kw(
         idx + pd.Timedelta("7.5min"),
         np.full(n, 600.0),
         np.full(n, 30.0),
         np.full(n, 4.0),
+        site=LocationConfig(latitude=34.05, longitude=-118.24),
         dni_w_m2=np.full(n, 500.0),
         dhi_w_m2=np.full(n, 200.0),
-        rated_kw=4.0,
-        tilt_deg=10.0,
-        azimuth_deg=180.0,
-        latitude=34.05,
-        longitude=-118.24,
     )
     assert_allclose(prof.forecast["pv_kw"].to_numpy()[:-1], ref, rtol=1e-12)
     assert ref[0] > 1.0

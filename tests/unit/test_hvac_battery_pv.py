@@ -11,7 +11,11 @@ from numpy.testing import assert_allclose
 
 from hvacsim.components.air_handler import AirHandler
 from hvacsim.components.battery import PaperBattery, SplitBattery, split_net_power
-from hvacsim.physics.pv import pv_power_kw
+from hvacsim.components.pv import PaperPV
+
+
+def pv_power_kw(solar_w_m2, rated_kw: float) -> np.ndarray:
+    return PaperPV(rated_kw=rated_kw).power_kw(solar_w_m2)
 
 
 def air_handler(ts, rated_w, rated_flow, cp=1005.0, cop=3.5, dp=0.0) -> AirHandler:

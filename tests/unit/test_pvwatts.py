@@ -15,8 +15,8 @@ import pvlib
 import pytest
 from numpy.testing import assert_allclose
 
+from hvacsim.components.pv import LocationConfig, PaperPV, PVWattsPV
 from hvacsim.errors import ScenarioError
-from hvacsim.physics.pv import pv_power_kw, pvwatts_power_kw
 from hvacsim.profiles import build_profiles
 from hvacsim.scenario import load_scenario
 
@@ -29,6 +29,25 @@ pytestmark = pytest.mark.filterwarnings(
 )
 LAT, LON, ALT = 34.05, -118.24, 87.0
 TZ = "America/Los_Angeles"
+
+
+def pvwatts_power_kw(
+    times,
+    ghi,
+    temp_air,
+    wind,
+    *,
+    latitude,
+    longitude,
+    altitude_m=0.0,
+    dni_w_m2=None,
+    dhi_w_m2=None,
+    **params,
+):
+    """The PVWatts chain of a PVWattsPV with ``params`` at a site given by its numbers [kW]."""
+    pv = PVWattsPV(model="pvwatts", **params)
+    site = LocationConfig(latitude=latitude, longitude=longitude, altitude_m=altitude_m)
+    return pv.power_kw(times, ghi, temp_air, wind, site=site, dni_w_m2=dni_w_m2, dhi_w_m2=dhi_w_m2)
 
 
 def clear_sky_day(date="2026-07-15", freq="15min"):
@@ -207,7 +226,7 @@ def test_hotter_cells_give_less_power():
 
 
 def test_paper_model_is_alpha_times_rated():
-    assert_allclose(pv_power_kw(np.array([0.0, 500.0, 1000.0]), 4.0), [0.0, 2.0, 4.0])
+    assert_allclose(PaperPV(rated_kw=4.0).power_kw([0.0, 500.0, 1000.0]), [0.0, 2.0, 4.0])
 
 
 # --------------------------------------------------------------------------- schema
@@ -247,6 +266,28 @@ def test_pvwatts_keys_are_validated(override, key, fragment):
 def test_paper_model_refuses_pvwatts_keys():
     err = error(SMOKE, ["pv.tilt_deg=20"])
     assert err.key == "pv.tilt_deg" and "apply to pv.model 'pvwatts' only" in str(err)
+
+
+def test_each_model_holds_its_own_keys_only():
+    paper = load_scenario(SMOKE).to_dict()["pv"]
+    assert set(paper) == {"model", "rated_kw", "csv"}
+    # csv: null is no profile; resolved files written before the split hold it
+    pvwatts = load_scenario(SMOKE, [*PVWATTS, "pv.csv=null"]).to_dict()["pv"]
+    assert pvwatts["model"] == "pvwatts" and "csv" not in pvwatts
+    assert pvwatts["tilt_deg"] == 20.0 and pvwatts["wind_speed_m_s"] == 1.0
+
+
+@pytest.mark.parametrize(
+    "override, key, fragment",
+    [
+        ("pv.model=sandia", "pv.model", "expected pv.model 'paper' or 'pvwatts' (found 'sandia')"),
+        ("pv=3", "pv", "valid dictionary"),
+        ("pv.tilt=20", "pv.tilt", "unknown key"),
+    ],
+)
+def test_pv_section_errors(override, key, fragment):
+    err = error(SMOKE, [override])
+    assert err.key == key and fragment in str(err), str(err)
 
 
 def test_resolved_scenario_round_trips(tmp_path):
