@@ -44,9 +44,13 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     def rooms(b, k):
         return [b.x[k, room[z]] for z in range(m)]
 
+    room_inputs: dict[int, list] = {}  # u ∘ (T_s − y) of step k, the bilinear term
+
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
-        v = ahu.room_input(flows(b, k), rooms(b, k))  # u ∘ (T_s − y): the bilinear term
+        if k not in room_inputs:  # once per step: the rows of step k share the terms
+            room_inputs[k] = ahu.room_input(flows(b, k), rooms(b, k))
+        v = room_inputs[k]
         return b.x[k + 1, i] == (
             sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
             + sum(B[i, z] * v[z] for z in range(m) if B[i, z] != 0.0)
