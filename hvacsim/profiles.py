@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 import pandas as pd
@@ -25,7 +26,9 @@ from hvacsim.scenario import Scenario, parse_clock
 
 log = logging.getLogger(__name__)
 
-NOISY = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw")
+# the columns with a forecast error (forecast_error.std)
+NoisyColumn = Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"]
+NOISY: tuple[NoisyColumn, ...] = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw")
 NON_NEGATIVE = ("solar_w_m2", "internal_gain_w", "load_kw")
 DISTURBANCE_COLUMNS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
 # weather columns that a CSV file may add (used by pv.model pvwatts)
@@ -55,7 +58,7 @@ class Profiles:
 
 
 def profile_length(scenario: Scenario) -> int:
-    """Steps needed: the run's plus what its last prediction window reaches."""
+    """Return the steps the profiles need: the run's and what its last window reaches."""
     n = scenario.time.n_steps
     if scenario.controller.horizon_mode == "shrinking":
         return n + 1
@@ -63,7 +66,7 @@ def profile_length(scenario: Scenario) -> int:
 
 
 def _columns_of(path: str) -> list[str]:
-    """The header of a CSV file ([] if it cannot be read: read_csv_series then says why)."""
+    """Return the header of a CSV file ([] if unreadable: read_csv_series then says why)."""
     try:
         return [c.strip() for c in pd.read_csv(path, nrows=0).columns]
     except Exception:
@@ -71,7 +74,7 @@ def _columns_of(path: str) -> list[str]:
 
 
 def _blend(fraction: np.ndarray, occupied: float, unoccupied: float) -> np.ndarray:
-    """unoccupied + fraction · (occupied − unoccupied), exact at fractions 0 and 1."""
+    """Return unoccupied + fraction · (occupied − unoccupied), exact at fractions 0 and 1."""
     mixed = unoccupied + fraction * (occupied - unoccupied)
     return np.where(fraction == 1.0, occupied, np.where(fraction == 0.0, unoccupied, mixed))
 
@@ -79,8 +82,11 @@ def _blend(fraction: np.ndarray, occupied: float, unoccupied: float) -> np.ndarr
 def _weather(
     scenario: Scenario, index: pd.DatetimeIndex, step: pd.Timedelta, minutes: np.ndarray
 ) -> tuple[pd.DataFrame, EpwLocation | None]:
-    """Outdoor temperature, GHI (solar_w_m2) and, where the source has them, DNI, DHI and
-    wind speed (dni_w_m2, dhi_w_m2, wind_speed_m_s), one row per step of ``index``."""
+    """Return the weather of each step of ``index`` and the weather file's location.
+
+    The columns are the outdoor temperature and GHI (outdoor_temp_c, solar_w_m2) and, where
+    the source has them, DNI, DHI and wind speed (dni_w_m2, dhi_w_m2, wind_speed_m_s).
+    """
     w = scenario.weather
     out = pd.DataFrame(index=index)
     if w.builtin == "paper-summer-day":
@@ -91,23 +97,26 @@ def _weather(
         year = scenario.time.index(1)[0].year if w.coerce_year else None
         data, location = read_epw_steps(w.epw, index[:-1], step, "weather.epw", year)
         return data.reindex(index), location
-    header = _columns_of(w.csv)
+    csv = w.csv
+    assert csv is not None  # the schema gives exactly one of builtin, epw and csv
+    header = _columns_of(csv)
     optional = [c for c in WEATHER_OPTIONAL if c in header]
     if ("dni_w_m2" in optional) != ("dhi_w_m2" in optional):
         raise DataError(
             "give both dni_w_m2 and dhi_w_m2 (irradiance components), or neither",
-            file=w.csv,
+            file=csv,
             key="weather.csv",
         )
     data = read_csv_series(
-        w.csv, ["outdoor_temp_c", "solar_w_m2", *optional], index[:-1], step, "weather.csv"
+        csv, ["outdoor_temp_c", "solar_w_m2", *optional], index[:-1], step, "weather.csv"
     )
     for col in ("solar_w_m2", *optional):
-        _non_negative(data[col], w.csv, "weather.csv", col)
+        _non_negative(data[col], csv, "weather.csv", col)
     return data.reindex(index), None
 
 
 def _non_negative(values: pd.Series, path: str, key: str, col: str) -> None:
+    """Refuse a negative value of column ``col`` of the file ``path`` (scenario ``key``)."""
     neg = values.to_numpy(float) < 0
     if neg.any():
         at = values.index[np.flatnonzero(neg)[0]]
@@ -120,7 +129,24 @@ def _non_negative(values: pd.Series, path: str, key: str, col: str) -> None:
 
 
 def build_profiles(scenario: Scenario) -> Profiles:
-    """Expand a scenario's schedules, weather, loads, PV and forecast error to steps."""
+    """Expand a scenario's schedules, weather, loads, PV and forecast error to steps.
+
+    Parameters
+    ----------
+    scenario
+        The validated scenario; its data files are read here.
+
+    Returns
+    -------
+    Profiles
+        The run's steps and its last prediction window's (:func:`profile_length`).
+
+    Raises
+    ------
+    DataError
+        If a data file is malformed, does not cover the steps or holds values out of
+        range (negative irradiance, loads or gains; occupied fractions outside [0, 1]).
+    """
     length = profile_length(scenario)
     tc = scenario.time
     index = tc.index(length)
@@ -142,14 +168,15 @@ def build_profiles(scenario: Scenario) -> Profiles:
         fraction = frac_s.to_numpy(float)
         occupied = fraction > 0
     else:
+        assert occ.occupied is not None  # the schema gives exactly one of occupied and csv
         occ_spans = [(parse_clock(a), parse_clock(b)) for a, b in occ.occupied]
         occupied = schedule.in_intervals(minutes, occ_spans)
         fraction = occupied.astype(float)
-    band_unocc = occ.comfort_unoccupied_c
+    band_occ, band_unocc = occ.comfort_occupied_c, occ.comfort_unoccupied_c
     lo, hi = schedule.comfort_bands(
         occupied,
-        tuple(occ.comfort_occupied_c),
-        tuple(band_unocc) if band_unocc is not None else None,
+        (band_occ[0], band_occ[1]),  # the schema checks that a band has two values
+        (band_unocc[0], band_unocc[1]) if band_unocc is not None else None,
     )
     tariff = scenario.tariff
     if tariff.csv is not None:
@@ -164,6 +191,7 @@ def build_profiles(scenario: Scenario) -> Profiles:
         if negative:
             log.info("tariff.csv: %d steps have a negative energy price", negative)
     else:
+        assert tariff.tou is not None  # the schema gives exactly one of tou and csv
         tou = [(parse_clock(a), parse_clock(b), float(p)) for a, b, p in tariff.tou]
         price = schedule.tou_prices(minutes, tou)
 
@@ -184,6 +212,7 @@ def build_profiles(scenario: Scenario) -> Profiles:
         fc["internal_gain_w"] = gains_s.reindex(index)
     else:
         gains = occ.internal_gain_w
+        assert gains is not None  # the schema gives exactly one of these two sources
         fc["internal_gain_w"] = _blend(fraction, gains["occupied"], gains["unoccupied"])
     ld = scenario.loads
     if ld.inflexible_kw is not None:
@@ -191,8 +220,10 @@ def build_profiles(scenario: Scenario) -> Profiles:
             fraction, ld.inflexible_kw["occupied"], ld.inflexible_kw["unoccupied"]
         )
     else:
-        load_s = read_csv_series(ld.csv, ["load_kw"], index[:-1], step, "loads.csv")["load_kw"]
-        _non_negative(load_s, ld.csv, "loads.csv", "load_kw")
+        load_csv = ld.csv
+        assert load_csv is not None  # the schema gives exactly one of inflexible_kw and csv
+        load_s = read_csv_series(load_csv, ["load_kw"], index[:-1], step, "loads.csv")["load_kw"]
+        _non_negative(load_s, load_csv, "loads.csv", "load_kw")
         fc["load_kw"] = load_s.reindex(index)
 
     rng = np.random.default_rng(scenario.forecast_error.seed)

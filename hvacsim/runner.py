@@ -22,7 +22,21 @@ log = logging.getLogger("hvacsim")
 
 
 def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
-    """One trace.csv row: states at the start of the step, the step's held powers."""
+    """Return one trace.csv row: states at the start of the step, the step's held powers.
+
+    Parameters
+    ----------
+    rec
+        The step as the loop recorded it.
+    loop
+        The loop that ran it (its profiles, structure and plant name the columns).
+
+    Returns
+    -------
+    dict
+        The row by trace.csv column: temperatures [°C], flows [kg/s], powers [kW], the
+        price [currency/kWh], the step's cost [currency] and the solve's figures.
+    """
     p = loop.profiles
     zones = loop.structure.thermal.zone_names
     k = rec.step
@@ -69,18 +83,24 @@ def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
 
 
 def recorded_temps_c(m: Measurement) -> np.ndarray:
-    """The temperatures trace.csv records: every node where the plant reports them, the
-    rooms otherwise (the plant's ``node_names`` name them)."""
+    """Return the temperatures that trace.csv records [°C].
+
+    They are every node's where the plant reports them, the rooms' otherwise (the
+    plant's ``node_names`` name them).
+    """
     return m.node_temps_c if m.node_temps_c is not None else m.room_temps_c
 
 
 @dataclass
 class RunResult:
+    """A finished run: its folder and its KPIs (as kpis.json holds them)."""
+
     out_dir: Path
     kpis: dict[str, Any]
 
 
 def _file_logger(path: Path, append: bool = False) -> logging.Handler:
+    """Return a handler that writes hvacsim's log records of INFO and up to ``path``."""
     handler = logging.FileHandler(path, mode="a" if append else "w", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     handler.setLevel(logging.INFO)
@@ -98,9 +118,37 @@ def run_scenario(
 ) -> RunResult:
     """Simulate ``scenario`` and write every output into ``out_dir``.
 
-    on_step: optional callback receiving each trace row (a dict) as it is written.
-    resume: continue the interrupted run in ``out_dir`` from its checkpoint (written
-    after every step) instead of starting afresh; see :func:`resume_run`.
+    Parameters
+    ----------
+    scenario
+        The validated scenario.
+    out_dir
+        The run's folder: scenario.resolved.yaml, trace.csv, plan.csv, kpis.json, the
+        log, the figures and report.html.
+    force
+        Overwrite a folder that holds an earlier run (else that is an error).
+    plots
+        Draw the figures.
+    on_step
+        Called with each trace row (a dict) as it is written; None: nothing is.
+    resume
+        Continue the interrupted run in ``out_dir`` from its checkpoint (written after
+        every step) instead of starting afresh; see :func:`resume_run`.
+
+    Returns
+    -------
+    RunResult
+        The folder and the run's KPIs.
+
+    Raises
+    ------
+    ScenarioError
+        If a data file or a setting refuses the scenario (before any output is
+        written).
+    SolverUnavailableError
+        If the configured solver cannot be loaded (before any output is written).
+    OutputExistsError
+        If ``out_dir`` holds an earlier run and ``force`` is not set.
     """
     out = Path(out_dir)
     # everything that can refuse the scenario (data files, controller settings, the
@@ -177,7 +225,9 @@ def run_scenario(
         kpis["first_solve_objective"] = None if pd.isna(first) else float(first)
         kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
         kpis["final_state"] = {
-            **{f"temp_{n}_c": float(t) for n, t in zip(nodes, recorded_temps_c(final), strict=True)},
+            **{
+                f"temp_{n}_c": float(t) for n, t in zip(nodes, recorded_temps_c(final), strict=True)
+            },
             "soc": final.soc,
         }
         results.write_json(out / results.KPIS, kpis)
@@ -202,8 +252,8 @@ def run_scenario(
 
 
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:
-    """plan.csv as soon as the first solve is done (an interrupted run keeps it)."""
-    if loop.first_plan is None:
+    """Write plan.csv as soon as the first solve is done (an interrupted run keeps it)."""
+    if loop.first_plan is None or loop.first_data is None:  # the loop sets both at once
         if loop.scenario.controller.kind == "thermostat":
             log.info("the thermostat makes no plan: no plan.csv")
         else:
@@ -222,6 +272,20 @@ def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
     the controller carries between steps (its plan and multipliers for the warm start)
     come from the checkpoint, so the finished trace is the one an uninterrupted run
     would have written (timing columns aside).
+
+    Parameters
+    ----------
+    out_dir
+        The folder of the interrupted run.
+    plots
+        Draw the figures.
+    on_step
+        Called with each trace row (a dict) as it is written; None: nothing is.
+
+    Returns
+    -------
+    RunResult
+        The folder and the finished run's KPIs.
     """
     from hvacsim.scenario import load_scenario
 
@@ -232,4 +296,5 @@ def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
 
 
 def default_out_dir(scenario: Scenario) -> Path:
+    """Return the folder a run writes to unless told otherwise: results/<name>."""
     return Path("results") / scenario.name

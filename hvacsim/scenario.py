@@ -48,14 +48,17 @@ DISTURBANCES = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
 PosFloat = Annotated[float, Field(gt=0)]
 NonNegFloat = Annotated[float, Field(ge=0)]
 Fraction = Annotated[float, Field(ge=0, le=1)]
+IpoptOptions = dict[str, float | int | str]  # Ipopt's options by name
 
 
 _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
 
 
 class YamlLoader(yaml.SafeLoader):
-    """SafeLoader that also reads YAML 1.2 floats such as 5.0e6 or 1e-3 as numbers
-    (YAML 1.1, and so PyYAML, would read them as strings)."""
+    """SafeLoader that also reads YAML 1.2 floats such as 5.0e6 or 1e-3 as numbers.
+
+    YAML 1.1, and so PyYAML, would read them as strings.
+    """
 
 
 YamlLoader.add_implicit_resolver(
@@ -98,7 +101,13 @@ _DAYS = re.compile(r"(?<=\d)\s*d(?:ays?)?\b")  # '1d' -> '1D' (pandas deprecates
 
 
 def parse_duration(text: str) -> pd.Timedelta:
-    """A positive duration such as '15min', '24h', '1d'."""
+    """Parse a positive duration with a unit, such as '15min', '24h', '1d'.
+
+    Raises
+    ------
+    ValueError
+        If the text has no unit, is no duration or is not positive.
+    """
     if not isinstance(text, str) or not _DURATION.match(text):
         raise ValueError(
             f"expected a duration with a unit, such as '15min' or '24h', found {text!r}"
@@ -117,9 +126,9 @@ class TimeConfig(_Model):
     """Simulated period. Times are local wall-clock times in ``timezone``."""
 
     start: str = Field(description="first step's local wall-clock time 'YYYY-MM-DD HH:MM'")
-    timezone: str = Field("UTC", description="IANA time zone, e.g. America/Los_Angeles")
-    step: str = Field("15min", description="control and simulation step (tau)")
-    duration: str = Field("24h", description="simulated period; a multiple of the step")
+    timezone: str = Field(default="UTC", description="IANA time zone, e.g. America/Los_Angeles")
+    step: str = Field(default="15min", description="control and simulation step (tau)")
+    duration: str = Field(default="24h", description="simulated period; a multiple of the step")
 
     @field_validator("start", mode="before")
     @classmethod
@@ -182,6 +191,7 @@ class TimeConfig(_Model):
 
     @property
     def step_td(self) -> pd.Timedelta:
+        """The step τ."""
         return parse_duration(self.step)
 
     @property
@@ -191,10 +201,11 @@ class TimeConfig(_Model):
 
     @property
     def n_steps(self) -> int:
+        """Steps in the simulated period [-]."""
         return int(parse_duration(self.duration) / self.step_td)
 
     def index(self, n: int) -> pd.DatetimeIndex:
-        """Time-zone-aware start times of steps 0 … n−1."""
+        """Return the time-zone-aware start times of steps 0 … n−1."""
         t0 = pd.Timestamp(self.start).tz_localize(self.timezone)
         utc = pd.date_range(t0.tz_convert("UTC"), periods=n, freq=self.step_td)
         return utc.tz_convert(self.timezone)
@@ -205,16 +216,18 @@ class NodeConfig(_Model):
     """A thermal node of the RC network."""
 
     capacitance_j_per_k: PosFloat = Field(description="heat capacity C_i [J/K]")
-    solar_aperture_m2: NonNegFloat = Field(0.0, description="a_i: W absorbed per W/m2 [m2]")
-    internal_gain_fraction: Fraction = Field(0.0, description="f_i: share of internal gains [-]")
-    initial_temp_c: float | None = Field(None, description="initial temperature [°C]")
+    solar_aperture_m2: NonNegFloat = Field(default=0.0, description="a_i: W absorbed per W/m2 [m2]")
+    internal_gain_fraction: Fraction = Field(
+        default=0.0, description="f_i: share of internal gains [-]"
+    )
+    initial_temp_c: float | None = Field(default=None, description="initial temperature [°C]")
 
 
 class ZoneConfig(_Model):
     """A room that receives supply air (a zone), and its air handler."""
 
     supply_air_temp_c: float = Field(description="supply air temperature T_s [°C]")
-    flow_min_kg_s: NonNegFloat = Field(0.0, description="u_min [kg/s]")
+    flow_min_kg_s: NonNegFloat = Field(default=0.0, description="u_min [kg/s]")
     flow_max_kg_s: PosFloat = Field(description="u_max [kg/s]")
     fan_rated_power_w: NonNegFloat = Field(description="fan power at rated flow [W]")
     fan_rated_flow_kg_s: PosFloat = Field(description="rated flow of the fan [kg/s]")
@@ -233,9 +246,13 @@ class ZoneConfig(_Model):
 class BuildingConfig(_Model):
     """The building: RC network, zones and HVAC plant."""
 
-    cp_air_j_per_kg_k: PosFloat = Field(1005.0, description="c_a, heat capacity of air [J/(kg K)]")
-    cop: PosFloat = Field(3.5, description="chiller coefficient of performance [-]")
-    return_ratio: Fraction = Field(0.0, description="d_p, share of return air in the mix [-]")
+    cp_air_j_per_kg_k: PosFloat = Field(
+        default=1005.0, description="c_a, heat capacity of air [J/(kg K)]"
+    )
+    cop: PosFloat = Field(default=3.5, description="chiller coefficient of performance [-]")
+    return_ratio: Fraction = Field(
+        default=0.0, description="d_p, share of return air in the mix [-]"
+    )
     hvac_power_max_kw: PosFloat = Field(description="P_H,max [kW]")
     initial_temp_c: float = Field(description="initial temperature of every node [°C]")
     nodes: dict[str, NodeConfig] = Field(description="thermal nodes (walls, floor, rooms, …)")
@@ -317,7 +334,7 @@ class BuildingConfig(_Model):
         return self
 
     def initial_temps_c(self) -> list[float]:
-        """Initial temperature of each node in node order [°C]."""
+        """Return the initial temperature of each node, in node order [°C]."""
         return [
             self.initial_temp_c if n.initial_temp_c is None else n.initial_temp_c
             for n in self.nodes.values()
@@ -326,6 +343,7 @@ class BuildingConfig(_Model):
 
 # ---------------------------------------------------------------------- schedules
 def _check_intervals(rows: list, what: str, n_fields: int) -> list[tuple[int, int]]:
+    """Return the (start, end) minutes of daily intervals, refusing malformed rows."""
     out = []
     for i, row in enumerate(rows):
         if not isinstance(row, list) or len(row) != n_fields:
@@ -339,26 +357,31 @@ def _check_intervals(rows: list, what: str, n_fields: int) -> list[tuple[int, in
 
 
 class OccupancyConfig(_Model):
-    """Occupancy (daily intervals or a CSV of occupied fractions), comfort bands and
-    internal gains."""
+    """Occupancy, comfort bands and internal gains.
+
+    Occupancy comes from daily intervals or a CSV of occupied fractions.
+    """
 
     occupied: list[list[str]] | None = Field(
-        None, description="occupied intervals of each day [HH:MM, HH:MM] (or csv)"
+        default=None, description="occupied intervals of each day [HH:MM, HH:MM] (or csv)"
     )
     csv: DataFile | None = Field(
-        None,
+        default=None,
         description="CSV with columns time, occupied: the occupied fraction of each sample "
         "(0/1 or in between; mean over the step) instead of daily intervals",
     )
-    comfort_occupied_c: list[float] = Field([21.0, 25.0], description="[T_min, T_max] [°C]")
-    comfort_unoccupied_c: list[float] | None = Field(None, description="band or null: no limit")
+    comfort_occupied_c: list[float] = Field(default=[21.0, 25.0], description="[T_min, T_max] [°C]")
+    comfort_unoccupied_c: list[float] | None = Field(
+        default=None, description="band or null: no limit"
+    )
     internal_gain_w: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
-        None,
+        default=None,
         description="internal heat gains Q_int when occupied and unoccupied [W] "
         "(blended by the occupied fraction)",
     )
     internal_gain_csv: DataFile | None = Field(
-        None, description="CSV with columns time, internal_gain_w [W] instead of internal_gain_w"
+        default=None,
+        description="CSV with columns time, internal_gain_w [W] instead of internal_gain_w",
     )
 
     @field_validator("occupied")
@@ -404,21 +427,21 @@ class WeatherConfig(_Model):
     """Outdoor temperature and irradiance: built-in profile, CSV or EPW file (one)."""
 
     builtin: Literal["paper-summer-day"] | None = Field(
-        None, description="built-in daily profile (repeats every day)"
+        default=None, description="built-in daily profile (repeats every day)"
     )
     csv: DataFile | None = Field(
-        None,
+        default=None,
         description="CSV with columns time, outdoor_temp_c [°C], solar_w_m2 (global horizontal "
         "irradiance, W/m2) and optionally dni_w_m2, dhi_w_m2 [W/m2] and wind_speed_m_s [m/s]; "
         "time-zone-aware times (docs/inputs.md)",
     )
     epw: DataFile | None = Field(
-        None,
+        default=None,
         description="EnergyPlus weather file (EPW, hourly): dry-bulb temperature [°C], "
         "GHI/DNI/DHI [W/m2] and wind speed [m/s], read with pvlib (docs/inputs.md)",
     )
     coerce_year: bool = Field(
-        False,
+        default=False,
         description="EPW only: replace the file's years by the run's start year (for "
         "typical-year files, whose months come from different years)",
     )
@@ -436,27 +459,27 @@ class WeatherConfig(_Model):
 class TariffConfig(_Model):
     """Energy prices (TOU or a real-time CSV) and the demand charge."""
 
-    currency: str = Field("USD", description="currency of the prices")
+    currency: str = Field(default="USD", description="currency of the prices")
     tou: list[list[Any]] | None = Field(
-        None, description="[start, end, price per kWh] covering 00:00–24:00 [currency/kWh]"
+        default=None, description="[start, end, price per kWh] covering 00:00–24:00 [currency/kWh]"
     )
     csv: DataFile | None = Field(
-        None,
+        default=None,
         description="CSV with columns time, price_per_kwh [currency/kWh]: real-time energy "
         "prices (mean over each step) instead of tou",
     )
     demand_charge_per_kw: NonNegFloat = Field(
-        0.0,
+        default=0.0,
         description="demand charge on the billing period's peak demand, the highest mean grid "
         "power over a demand_interval [currency/kW]; 0: none",
     )
     demand_interval: str = Field(
-        "15min",
+        default="15min",
         description="averaging interval of the metered demand; a whole number of them must "
         "make up one step",
     )
     billing_period: Literal["run", "month"] = Field(
-        "run",
+        default="run",
         description="window of the demand charge: the simulated period (run) or each local "
         "calendar month (month)",
     )
@@ -503,9 +526,9 @@ class LoadsConfig(_Model):
     """The inflexible electric load: by occupancy, or a CSV profile."""
 
     inflexible_kw: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
-        None, description="inflexible electric load by occupancy [kW]"
+        default=None, description="inflexible electric load by occupancy [kW]"
     )
-    csv: DataFile | None = Field(None, description="CSV with columns time, load_kw")
+    csv: DataFile | None = Field(default=None, description="CSV with columns time, load_kw")
 
     @model_validator(mode="after")
     def _one(self) -> LoadsConfig:
@@ -555,28 +578,37 @@ PVConfig = Annotated[
 class ForecastErrorConfig(_Model):
     """Gaussian forecast error: truth = forecast + N(0, std²), seeded."""
 
-    seed: int = Field(0, description="seed of the forecast-error generator")
+    seed: int = Field(default=0, description="seed of the forecast-error generator")
     std: dict[
         Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"], NonNegFloat
     ] = Field(default_factory=dict, description="standard deviation of each disturbance's error")
 
 
+def _default_ipopt_options() -> IpoptOptions:
+    """Return the Ipopt options of a scenario that gives none: a tolerance of 1e-8."""
+    return {"tol": 1e-8}
+
+
 class SolverConfig(_Model):
-    name: Literal["cyipopt", "ipopt"] = Field("cyipopt", description="Pyomo solver interface")
-    options: dict[str, float | int | str] = Field(
-        default_factory=lambda: {"tol": 1e-8},
+    """The NLP solver (Ipopt, through Pyomo) and its options."""
+
+    name: Literal["cyipopt", "ipopt"] = Field(
+        default="cyipopt", description="Pyomo solver interface"
+    )
+    options: IpoptOptions = Field(
+        default_factory=_default_ipopt_options,
         description="Ipopt options (yes/no options may be written as YAML booleans); "
         "hvacsim sets mumps_pivot_order: 0 (AMD ordering) unless given here",
     )
     reuse_nlp: bool = Field(
-        True,
+        default=True,
         description="cyipopt only: build the solver's view of the model once per run and "
         "update its data in place each step (false: Pyomo writes the model out every solve)",
     )
 
     @field_validator("options", "warm_options", mode="before")
     @classmethod
-    def _yes_no(cls, value):
+    def _yes_no(cls, value: Any) -> Any:
         """Ipopt's yes/no options: YAML reads an unquoted ``yes`` as true."""
         if isinstance(value, dict):
             return {
@@ -584,8 +616,8 @@ class SolverConfig(_Model):
             }
         return value
 
-    warm_options: dict[str, float | int | str] | None = Field(
-        None,
+    warm_options: IpoptOptions | None = Field(
+        default=None,
         description="cyipopt only: Ipopt options added to a solve that starts from the last "
         "solution's multipliers shifted one step (controller.warm_start); null: hvacsim's "
         "defaults (mu_init, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
@@ -604,17 +636,17 @@ class ThermostatConfig(_Model):
     """
 
     setpoint_c: FiniteFloat | None = Field(
-        None,
+        default=None,
         description="room set-point while occupied [°C]; null: three quarters of the way up "
         "the occupied comfort band (24 °C for [21, 25]). Must lie inside that band",
     )
     proportional_gain_kg_s_per_k: PosFloat = Field(
-        0.2,
+        default=0.2,
         description="K_p: supply-air flow added per K of room temperature above the "
         "set-point [kg/s per K]",
     )
     integral_time_s: PosFloat | None = Field(
-        3600.0,
+        default=3600.0,
         description="T_i: integral time of the PI law [s]; null: proportional only "
         "(the room then settles above the set-point by u/K_p)",
     )
@@ -627,40 +659,43 @@ class LinearisationConfig(_Model):
     """
 
     flow_kg_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] | None = Field(
-        None,
+        default=None,
         description="u0, supply-air flow of every zone [kg/s]; null: the middle of each "
         "zone's [flow_min_kg_s, flow_max_kg_s]",
     )
     room_temp_c: FiniteFloat | None = Field(
-        None,
+        default=None,
         description="y0, room temperature of every zone [°C]; null: the centre of the "
         "occupied comfort band (23 °C for [21, 25])",
     )
     outdoor_temp_c: FiniteFloat | None = Field(
-        None,
+        default=None,
         description="T_out0, outdoor temperature [°C]; null: the mean forecast outdoor "
         "temperature over the first prediction window",
     )
 
 
 class EstimatorConfig(_Model):
-    """How a model-based controller gets its model's initial state from the plant's
-    measurement (docs/architecture.md)."""
+    """How a model-based controller gets its model's initial state.
+
+    It starts from the plant's measurement (docs/architecture.md).
+    """
 
     kind: Literal["full-state", "kalman"] = Field(
-        "full-state",
+        default="full-state",
         description="full-state: the plant reports every node of the RC model (the rc plant "
         "does); kalman: a Kalman filter on the controller's RC model from the measured room "
         "temperatures",
     )
     initial_std_k: PosFloat = Field(
-        2.0, description="kalman: standard deviation of the first estimate's error [K]"
+        default=2.0, description="kalman: standard deviation of the first estimate's error [K]"
     )
     process_std_k: PosFloat = Field(
-        0.05, description="kalman: standard deviation of the model's error per step, every node [K]"
+        default=0.05,
+        description="kalman: standard deviation of the model's error per step, every node [K]",
     )
     measurement_std_k: PosFloat = Field(
-        0.1, description="kalman: standard deviation of a room temperature measurement [K]"
+        default=0.1, description="kalman: standard deviation of a room temperature measurement [K]"
     )
 
 
@@ -668,35 +703,39 @@ class PlantConfig(_Model):
     """What the controller acts on."""
 
     kind: Literal["rc"] = Field(
-        "rc", description="rc: the scenario's own RC network (building:) with its equipment"
+        default="rc", description="rc: the scenario's own RC network (building:) with its equipment"
     )
 
 
 class ControllerConfig(_Model):
+    """The controller: its kind, what it is told, its window and its parameters."""
+
     kind: Literal["nl-empc", "thermostat", "linear-mpc"] = Field(
-        "nl-empc",
+        default="nl-empc",
         description="controller: nl-empc (nonlinear economic MPC), thermostat (rule-based "
         "baseline, no optimisation) or linear-mpc (the economic MPC on the model "
         "linearised around controller.linearisation)",
     )
     forecast: Literal["noisy", "perfect"] = Field(
-        "noisy",
+        default="noisy",
         description="what the controller is told: the forecast (noisy) or the true "
         "disturbances (perfect)",
     )
-    horizon: str = Field("24h", description="prediction window W")
-    horizon_mode: Literal["receding", "shrinking"] = Field("receding")
+    horizon: str = Field(default="24h", description="prediction window W")
+    horizon_mode: Literal["receding", "shrinking"] = Field(default="receding")
     comfort_penalty_per_kh: PosFloat = Field(
-        10.0, description="price of comfort-band violation [currency per K·h]"
+        default=10.0, description="price of comfort-band violation [currency per K·h]"
     )
     comfort_margin_k: NonNegFloat = Field(
-        0.2,
+        default=0.2,
         description="back-off: the band the controller plans for is narrowed by this on "
         "each side, so that forecast errors do not push the room out of the real band [K]",
     )
-    warm_start: bool = Field(True, description="start each solve from the shifted last plan")
+    warm_start: bool = Field(
+        default=True, description="start each solve from the shifted last plan"
+    )
     prune_below: float = Field(
-        1e-12,
+        default=1e-12,
         ge=0.0,
         le=1e-3,
         description="MPC kinds: entries of the discretised A, B and E smaller than this "
@@ -728,7 +767,7 @@ class Scenario(_Model):
     """A validated, immutable scenario."""
 
     name: str = Field(description="scenario name (default output folder results/<name>)")
-    description: str = Field("", description="free text")
+    description: str = Field(default="", description="free text")
     time: TimeConfig
     building: BuildingConfig
     occupancy: OccupancyConfig
@@ -801,6 +840,7 @@ class Scenario(_Model):
 
     @property
     def horizon_steps(self) -> int:
+        """Steps in the prediction window W [-]."""
         return int(parse_duration(self.controller.horizon) / self.time.step_td)
 
     def to_dict(self) -> dict[str, Any]:
@@ -810,7 +850,21 @@ class Scenario(_Model):
 
 # ------------------------------------------------------------------------ loading
 def set_override(data: dict[str, Any], assignment: str) -> None:
-    """Apply one ``dotted.key=value`` override (value parsed as YAML) to raw data."""
+    """Apply one ``dotted.key=value`` override (value parsed as YAML) to raw data.
+
+    Parameters
+    ----------
+    data
+        Raw scenario data (as read from YAML), changed in place.
+    assignment
+        ``dotted.key=value``, as given to ``--set``.
+
+    Raises
+    ------
+    ScenarioError
+        If the assignment has no ``=``, a malformed key path or a value that is no YAML,
+        or if a part of the path is no mapping.
+    """
     if "=" not in assignment:
         raise ScenarioError(f"--set expects KEY=VALUE, found {assignment!r}")
     key, _, text = assignment.partition("=")
@@ -825,9 +879,22 @@ def set_override(data: dict[str, Any], assignment: str) -> None:
 
 
 def assign(data: dict[str, Any], key: str, value: Any, context: str = "") -> None:
-    """Set ``key`` (a dotted path) to ``value`` in raw scenario data. A missing or null
-    intermediate becomes a mapping; a non-mapping one is a ScenarioError whose message
-    begins with ``context``."""
+    """Set ``key`` (a dotted path) to ``value`` in raw scenario data.
+
+    A missing or null intermediate becomes a mapping; a non-mapping one is a
+    ScenarioError whose message begins with ``context``.
+
+    Parameters
+    ----------
+    data
+        Raw scenario data, changed in place.
+    key
+        The dotted key path.
+    value
+        What to put there.
+    context
+        The start of an error's message (``--set: ``, say).
+    """
     path = key.split(".")
     node = data
     for i, part in enumerate(path[:-1]):
@@ -877,8 +944,10 @@ def _unwrap(annotation: Any) -> Any:
 
 
 def _tagged_members(annotation: Any) -> dict[str, type[BaseModel]]:
-    """The models of a tagged union (``Annotated[Model, Tag(t)] | …``) by tag; {} for
-    any other annotation."""
+    """Return the models of a tagged union (``Annotated[Model, Tag(t)] | …``) by tag.
+
+    Any other annotation gives {}.
+    """
     out: dict[str, type[BaseModel]] = {}
     origin = get_origin(annotation)
     if origin is Annotated:
@@ -894,9 +963,12 @@ def _tagged_members(annotation: Any) -> dict[str, type[BaseModel]]:
 
 
 def _walk(loc: tuple, model: type[BaseModel] | None = None) -> tuple[tuple, Any]:
-    """Follow ``loc`` (pydantic's error location) through ``model`` (default
-    :class:`Scenario`): the key path without the tags of tagged unions (the battery's
-    model, say), and the annotation reached (None where the path leaves the models)."""
+    """Follow ``loc`` (pydantic's error location) through ``model``.
+
+    ``model`` defaults to :class:`Scenario`. Returns the key path without the tags of
+    tagged unions (the battery's model, say), and the annotation reached (None where the
+    path leaves the models).
+    """
     ann: Any = Scenario if model is None else model
     key: list[Any] = []
     for part in loc:
@@ -969,7 +1041,11 @@ def _format_error(
         )
     elif kind == UNKNOWN_MODEL:
         found = err.get("input")
-        msg = f"{err['msg']} (found {found.get('model')!r})" if isinstance(found, dict) else err["msg"]
+        msg = (
+            f"{err['msg']} (found {found.get('model')!r})"
+            if isinstance(found, dict)
+            else err["msg"]
+        )
     elif kind == "missing":
         msg = "required key is missing"
     else:
@@ -990,13 +1066,13 @@ def validation_error(
 
     Parameters
     ----------
-    exc:
+    exc
         The error of ``model.model_validate``.
-    file:
+    file
         The file that was validated.
-    lines:
+    lines
         Its key paths' lines (:func:`_line_index`).
-    model:
+    model
         The model that was validated (default :class:`Scenario`): its fields are the
         suggestions for an unknown key.
 
@@ -1015,7 +1091,27 @@ def validation_error(
 
 
 def validate_data(data: Any, *, file: str | None = None, text: str | None = None) -> Scenario:
-    """Validate raw scenario data (as loaded from YAML) into a :class:`Scenario`."""
+    """Validate raw scenario data (as loaded from YAML) into a :class:`Scenario`.
+
+    Parameters
+    ----------
+    data
+        The raw data, data-file paths already resolved (:func:`resolve_data_paths`).
+    file
+        The file it came from, for the messages.
+    text
+        That file's text, for the line numbers of the messages.
+
+    Returns
+    -------
+    Scenario
+        The validated, frozen scenario.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file, key path and line of the first problem (and up to five more).
+    """
     if not isinstance(data, dict):
         raise ScenarioError(
             f"expected a mapping of scenario keys at the top level, found {type(data).__name__}",
@@ -1107,8 +1203,17 @@ def data_file_keys(model: type[BaseModel] | None = None) -> tuple[str, ...]:
 def value_at(data: Any, key: str) -> Any:
     """Return the value at a dotted key path of raw scenario data or of a model.
 
-    None if a part of the path is missing. ``data`` is a mapping (raw YAML data) or a
-    validated model such as a :class:`Scenario`.
+    Parameters
+    ----------
+    data
+        A mapping (raw YAML data) or a validated model such as a :class:`Scenario`.
+    key
+        The dotted key path.
+
+    Returns
+    -------
+    Any
+        The value, or None if a part of the path is missing.
     """
     for part in key.split("."):
         if isinstance(data, dict):
@@ -1128,11 +1233,11 @@ def resolve_data_paths(data: dict[str, Any], folder: Path, *, relative_only: boo
 
     Parameters
     ----------
-    data:
+    data
         Raw scenario data (as read from YAML, overrides applied).
-    folder:
+    folder
         The folder that relative paths are relative to.
-    relative_only:
+    relative_only
         Leave absolute paths as they are (else they are normalised, symbolic links
         resolved).
     """
@@ -1144,7 +1249,25 @@ def resolve_data_paths(data: dict[str, Any], folder: Path, *, relative_only: boo
 
 
 def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ()) -> Scenario:
-    """Read, override (``dotted.key=value``) and validate a scenario file."""
+    """Read, override (``dotted.key=value``) and validate a scenario file.
+
+    Parameters
+    ----------
+    path
+        The scenario file (YAML); its data-file paths are relative to its folder.
+    overrides
+        ``dotted.key=value`` assignments applied before validation (``--set``).
+
+    Returns
+    -------
+    Scenario
+        The validated, frozen scenario; its ``name`` defaults to the file's stem.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file, key path and line of what is wrong.
+    """
     data, text = read_yaml(path)
     if not isinstance(data, dict):
         raise ScenarioError(
@@ -1162,7 +1285,7 @@ def load_scenario(path: str | Path, overrides: list[str] | tuple[str, ...] = ())
 
 
 def scenario_json_schema() -> dict[str, Any]:
-    """The JSON Schema of a scenario file (pydantic's, validation mode).
+    """Return the JSON Schema of a scenario file (pydantic's, validation mode).
 
     Units are in the descriptions and in the key names; times are strings ('15min',
     '2026-07-15 00:00'). Besides what the schema says, cross-key rules apply

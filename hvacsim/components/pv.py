@@ -84,7 +84,7 @@ class LocationConfig(BaseModel):
         description="longitude, east positive [degrees]"
     )
     altitude_m: Annotated[float, Field(ge=-500, le=9000)] = Field(
-        0.0, description="altitude above sea level [m]"
+        default=0.0, description="altitude above sea level [m]"
     )
 
 
@@ -178,12 +178,13 @@ class PaperPV(PV):
     """
 
     model: Literal["paper"] = Field(
-        "paper",
+        default="paper",
         description="PV model paper: P_pv = GHI/1000 W/m2 · rated_kw, or the csv profile "
         "(pvwatts: pvlib's PVWatts chain)",
     )
     csv: DataFile | None = Field(
-        None, description="CSV with columns time, pv_kw: a PV power profile used instead of α"
+        default=None,
+        description="CSV with columns time, pv_kw: a PV power profile used instead of α",
     )
 
     @classmethod
@@ -250,31 +251,31 @@ class PVWattsPV(PV):
         description="array azimuth, clockwise from north (180 = south) [degrees]",
     )
     location: LocationConfig | None = Field(
-        None, description="site of the array; null: the EPW file's LOCATION"
+        default=None, description="site of the array; null: the EPW file's LOCATION"
     )
     losses_percent: Annotated[float, Field(ge=0, lt=100)] = Field(
-        14.08,
+        default=14.08,
         description="DC system losses (soiling, wiring, mismatch, …; pvlib's "
         "pvwatts_losses() default is 14.08) [%]",
     )
     temp_coefficient_per_k: Annotated[float, Field(ge=-0.02, le=0)] = Field(
-        -0.0037, description="gamma_pdc, relative DC power change per K [1/K]"
+        default=-0.0037, description="gamma_pdc, relative DC power change per K [1/K]"
     )
     dc_ac_ratio: Annotated[float, Field(gt=0, le=3)] = Field(
-        1.2, description="DC nameplate over inverter AC rating [-]"
+        default=1.2, description="DC nameplate over inverter AC rating [-]"
     )
     inverter_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
-        0.96, description="nominal inverter efficiency [-]"
+        default=0.96, description="nominal inverter efficiency [-]"
     )
-    albedo: Fraction = Field(0.2, description="ground reflectance [-]")
+    albedo: Fraction = Field(default=0.2, description="ground reflectance [-]")
     sky_model: Literal["isotropic", "haydavies", "perez"] = Field(
-        "haydavies", description="sky-diffuse transposition model of pvlib"
+        default="haydavies", description="sky-diffuse transposition model of pvlib"
     )
     mounting: Mounting = Field(
-        "open_rack_glass_polymer", description="SAPM cell-temperature parameters of pvlib"
+        default="open_rack_glass_polymer", description="SAPM cell-temperature parameters of pvlib"
     )
     wind_speed_m_s: NonNegFloat = Field(
-        1.0,
+        default=1.0,
         description="wind speed for the cell temperature when the weather has none "
         "(built-in, CSV without wind_speed_m_s) [m/s]",
     )
