@@ -108,9 +108,11 @@ def test_schema_is_valid_json_schema_with_units(schema):
     tariff = defs["TariffConfig"]["properties"]
     assert "[currency/kW]" in tariff["demand_charge_per_kw"]["description"]
     assert "[currency/kWh]" in tariff["csv"]["description"]
-    pv = defs["PVConfig"]["properties"]
-    assert pv["model"]["enum"] == ["paper", "pvwatts"]
-    assert "[degrees]" in pv["tilt_deg"]["description"]
+    # pv: one schema per PV model (hvacsim.components.pv), chosen by `model`
+    pv_models = {d["properties"]["model"]["const"]: d for d in (defs["PaperPV"], defs["PVWattsPV"])}
+    assert set(pv_models) == {"paper", "pvwatts"}
+    assert "[degrees]" in pv_models["pvwatts"]["properties"]["tilt_deg"]["description"]
+    assert "tilt_deg" not in pv_models["paper"]["properties"]
     loc = defs["LocationConfig"]["properties"]
     assert loc["latitude"]["minimum"] == -90 and loc["latitude"]["maximum"] == 90
     assert "epw" in defs["WeatherConfig"]["properties"]
