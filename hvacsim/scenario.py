@@ -554,24 +554,23 @@ def _model_named(value: Any) -> Any:
     return getattr(value, "model", "paper")
 
 
+def _chosen_by_model(expected: str) -> Discriminator:
+    """Return the discriminator of a union of component models chosen by ``model``."""
+    return Discriminator(
+        _model_named, custom_error_type=UNKNOWN_MODEL, custom_error_message=f"expected {expected}"
+    )
+
+
 # the battery: one class per model (hvacsim.components.battery), chosen by `model`
 BatteryConfig = Annotated[
     Annotated[PaperBattery, Tag("paper")] | Annotated[SplitBattery, Tag("split")],
-    Discriminator(
-        _model_named,
-        custom_error_type=UNKNOWN_MODEL,
-        custom_error_message="expected battery model 'paper' or 'split'",
-    ),
+    _chosen_by_model("battery model 'paper' or 'split'"),
 ]
 
 # PV generation: one class per model (hvacsim.components.pv), chosen by `model`
 PVConfig = Annotated[
     Annotated[PaperPV, Tag("paper")] | Annotated[PVWattsPV, Tag("pvwatts")],
-    Discriminator(
-        _model_named,
-        custom_error_type=UNKNOWN_MODEL,
-        custom_error_message="expected pv.model 'paper' or 'pvwatts'",
-    ),
+    _chosen_by_model("pv.model 'paper' or 'pvwatts'"),
 ]
 
 
