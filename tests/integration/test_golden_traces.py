@@ -14,7 +14,10 @@ forward: the battery's schedule is nearly degenerate (many plans cost the same t
 Ipopt's tolerance), so it grows to at most 4.1e-5 kW of battery power (paper pattern 1,
 battery) and 1e-7 K or kW elsewhere. The window's objective, a by-product of a
 non-convex NLP, can then land in another local optimum of the window's tail (at most
-8.6e-4 relative, two-zone step 74, the applied controls agreeing to 2e-9 kg/s). Hence:
+8.6e-4 relative, two-zone step 74, the applied controls agreeing to 2e-9 kg/s). That the
+cold start is the only cause was checked: with the earlier numpy order put back in
+``hvacsim.mpc.model.hvac_powers`` alone, paper pattern 1 with battery and two-zone give
+the recorded states, controls, SOC, objectives and iterations bit for bit. Hence:
 closed-loop numbers to 1e-4 (K, kg/s, kW, SOC, currency) absolute plus 1e-9 relative,
 the objective to 2e-3 relative, and the run's total Ipopt iterations to 15 %.
 """
