@@ -35,6 +35,7 @@ __all__ = [
     "prediction_structure",
     "predictive_parts",
     "register_controller",
+    "configured_solver",
 ]
 
 # factory(scenario, structure, solver) -> controller; solver: an IpoptSolver to use instead
@@ -109,6 +110,39 @@ def predictive_parts(scenario: Scenario, structure: Structure) -> tuple[Structur
     """
     st = prediction_structure(scenario, structure)
     return st, make_estimator(scenario, st)
+
+
+def configured_solver(scenario: Scenario, extra_options: dict | None = None) -> Any:
+    """Build the Ipopt solver that ``controller.solver`` configures.
+
+    Parameters
+    ----------
+    scenario
+        The validated scenario.
+    extra_options
+        Options under the configured ones (the linear MPC's constant-derivative flags).
+
+    Raises
+    ------
+    ScenarioError
+        If Ipopt refuses one of the options, naming its key.
+    """
+    from hvacsim.errors import ScenarioError
+    from hvacsim.mpc.solver import IpoptSolver, SolverOptionError
+
+    cfg = scenario.controller.solver
+    try:
+        return IpoptSolver(
+            cfg.name,
+            {**(extra_options or {}), **cfg.options},
+            reuse_nlp=cfg.reuse_nlp,
+            warm_options=cfg.warm_options,
+        )
+    except SolverOptionError as exc:
+        where = "warm_options" if cfg.warm_options and exc.name in cfg.warm_options else "options"
+        given = exc.name in cfg.options or where == "warm_options"
+        key = f"controller.solver.{where}.{exc.name}" if given else "controller.solver"
+        raise ScenarioError(str(exc), key=key) from None
 
 
 def make_estimator(scenario: Scenario, structure: Structure) -> Estimator:

@@ -153,12 +153,12 @@ def make_linear_mpc(
 
     ``solver`` replaces the configured one (tests).
     """
-    from hvacsim.controllers import predictive_parts
+    from hvacsim.controllers import configured_solver, predictive_parts
 
     cfg = scenario.controller
     st, estimator = predictive_parts(scenario, structure)
     if solver is None:
-        solver = IpoptSolver(cfg.solver.name, {**LP_OPTIONS, **cfg.solver.options})
+        solver = configured_solver(scenario, LP_OPTIONS)
     return LinearMPC(
         st,
         solver,

@@ -201,12 +201,9 @@ def make_nl_empc(
 
     ``solver`` replaces the configured one (tests).
     """
-    from hvacsim.controllers import predictive_parts
+    from hvacsim.controllers import configured_solver, predictive_parts
 
-    cfg = scenario.controller.solver
     st, estimator = predictive_parts(scenario, structure)
     if solver is None:
-        solver = IpoptSolver(
-            cfg.name, cfg.options, reuse_nlp=cfg.reuse_nlp, warm_options=cfg.warm_options
-        )
+        solver = configured_solver(scenario)
     return NLEMPC(st, solver, scenario.controller.warm_start, estimator)

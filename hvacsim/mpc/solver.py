@@ -20,8 +20,11 @@ Jacobian against finite differences.
 from __future__ import annotations
 
 import logging
+import os
 import sys
+import tempfile
 import time
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -30,7 +33,7 @@ import pyomo.environ as pyo
 from pyomo.common.collections import ComponentSet
 from pyomo.opt import TerminationCondition
 
-from hvacsim.errors import SolverUnavailableError
+from hvacsim.errors import HvacsimError, SolverUnavailableError
 from hvacsim.mpc import model
 
 try:
@@ -173,6 +176,125 @@ def cyipopt_build() -> CyipoptBuild:
     )
 
 
+class SolverOptionError(HvacsimError, ValueError):
+    """Ipopt refuses an option (its name, its type, its value or its availability)."""
+
+    def __init__(self, name: str, message: str) -> None:
+        self.name = name
+        super().__init__(message)
+
+
+@contextmanager
+def _captured_stdout():
+    """Capture what C code prints to the process's standard output (Ipopt's messages).
+
+    Yields a list that holds the captured text once the block ends.
+    """
+    out: list[str] = []
+    sys.stdout.flush()
+    saved = os.dup(1)
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 1)
+        try:
+            yield out
+        finally:
+            sys.stdout.flush()
+            os.dup2(saved, 1)
+            os.close(saved)
+            tmp.seek(0)
+            out.append(tmp.read().decode("utf-8", "replace"))
+
+
+class _Quadratic:
+    """min (x − 1)², the problem on which Ipopt's options are tried."""
+
+    def objective(self, x: np.ndarray) -> float:
+        return float((x[0] - 1.0) ** 2)
+
+    def gradient(self, x: np.ndarray) -> np.ndarray:
+        return np.array([2.0 * (x[0] - 1.0)])
+
+
+def _reason(printed: str) -> str:
+    """Return the first lines of what Ipopt printed about an option, on one line."""
+    lines = [
+        ln.strip()
+        for ln in printed.splitlines()
+        if ln.strip() and "###" not in ln and not ln.strip().startswith("Category:")
+    ]
+    return " ".join(lines[:4])[:400]
+
+
+def check_ipopt_options(options: dict) -> dict:
+    """Return ``options`` as Ipopt takes them, or raise if Ipopt refuses one.
+
+    Each option is set, alone, on a one-variable problem (so its name, type and range are
+    checked), which is then solved (so that, e.g., an unavailable linear solver shows);
+    then all of them together. A whole number given for a real-valued option (``tol: 1``,
+    ``max_cpu_time: 60`` in YAML) is passed as a float, which is what Ipopt expects.
+
+    Raises
+    ------
+    SolverOptionError
+        The first option Ipopt refuses, with what Ipopt says about it.
+    """
+    if cyipopt is None:
+        return dict(options)  # IpoptSolver says so
+    taken = {}
+    for name, value in options.items():
+        try:
+            _try_options({name: value}, name)
+        except SolverOptionError:
+            if not (isinstance(value, int) and not isinstance(value, bool)):
+                raise
+            # a real-valued option written as a whole number (the error of this try says
+            # more than the type error of the first: e.g. the option's range)
+            _try_options({name: float(value)}, name)
+            value = float(value)
+        taken[name] = value
+    _try_options(taken, ", ".join(taken))
+    return taken
+
+
+# Ipopt's Invalid_Problem_Definition, Invalid_Option, Invalid_Number_Detected,
+# Unrecoverable_Exception, NonIpopt_Exception_Thrown, Insufficient_Memory, Internal_Error
+_OPTION_FAILURES = frozenset({-11, -12, -13, -100, -101, -102, -199})
+
+
+def _try_options(options: dict, name: str) -> None:
+    problem = cyipopt.Problem(n=1, m=0, problem_obj=_Quadratic(), lb=[-10.0], ub=[10.0])
+    problem.add_option("sb", "yes")
+    problem.add_option("hessian_approximation", "limited-memory")
+    with _captured_stdout() as printed:
+        try:
+            for k, v in options.items():
+                problem.add_option(k, v)
+            problem.add_option("print_level", 0)
+            refused = False
+        except TypeError:  # cyipopt's "Error while assigning an option"
+            refused = True
+    if refused:
+        value = options[name] if name in options else options
+        raise SolverOptionError(
+            name, f"Ipopt refuses the option {name} = {value!r}: {_reason(printed[0])}"
+        )
+    with _captured_stdout() as printed:
+        _, info = problem.solve(np.array([0.0]))
+    # statuses that mean Ipopt could not run with the options at all (an iteration or
+    # time limit that stops this small problem early is the option doing its job)
+    if info["status"] in _OPTION_FAILURES:
+        message = info["status_msg"]
+        message = message.decode() if isinstance(message, bytes) else str(message)
+        said = _reason(printed[0])
+        hint = " — is that linear solver part of this Ipopt build?"
+        raise SolverOptionError(
+            name,
+            f"Ipopt cannot solve with {name} = {options.get(name, '…')!r} "
+            f"({message.strip()}{': ' + said if said else ''})"
+            + (hint if name == "linear_solver" else ""),
+        )
+
+
 @dataclass(frozen=True)
 class SolveResult:
     """The outcome of one solve.
@@ -225,6 +347,9 @@ class IpoptSolver:
                     f"cyipopt could not be imported ({exc}); run `make install`, which "
                     "installs it and builds it against CasADi's Ipopt"
                 ) from None
+            self.options = check_ipopt_options(self.options)
+            self.warm_options = check_ipopt_options(self.warm_options)
+            check_ipopt_options({**self.options, **self.warm_options})
         elif name == "ipopt":
             self._solver = pyo.SolverFactory("ipopt")
             if not self._solver.available(exception_flag=False):

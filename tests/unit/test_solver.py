@@ -106,3 +106,47 @@ def test_callbacks_do_not_hand_out_their_buffers(nlp):
     before = g1.copy()
     cb.constraints(x + 0.1)
     np.testing.assert_array_equal(g1, before)
+
+
+# ------------------------------------------------------------ options Ipopt refuses
+@pytest.mark.parametrize(
+    ("options", "name", "fragment"),
+    [
+        ({"tol": -1.0}, "tol", "0 < (1e-08) <= +inf"),  # out of range, Ipopt's own words
+        ({"tol": "abc"}, "tol", "not of type String"),
+        ({"max_iter": 2.5}, "max_iter", "of type  Integer"),
+        ({"no_such_option": 1}, "no_such_option", "It is not a valid option"),
+        ({"mu_strategy": "sideways"}, "mu_strategy", "not a valid setting"),
+        ({"linear_solver": "ma57"}, "linear_solver", "part of this Ipopt build"),
+    ],
+)
+def test_ipopt_options_are_checked_before_any_solve(options, name, fragment):
+    from hvacsim.mpc.solver import SolverOptionError, check_ipopt_options
+
+    with pytest.raises(SolverOptionError) as err:
+        check_ipopt_options({"mumps_pivot_order": 0, **options})
+    assert err.value.name == name
+    assert fragment in str(err.value)
+
+
+def test_whole_numbers_for_real_options_are_passed_as_floats():
+    from hvacsim.mpc.solver import check_ipopt_options
+
+    got = check_ipopt_options({"tol": 1, "max_iter": 50, "max_cpu_time": 60})
+    assert got == {"tol": 1.0, "max_iter": 50, "max_cpu_time": 60.0}
+    assert isinstance(got["tol"], float) and isinstance(got["max_iter"], int)
+
+
+def test_a_refused_option_is_a_scenario_error_naming_its_key(scenarios_dir):
+    from hvacsim.controllers import make_controller
+    from hvacsim.errors import ScenarioError
+    from hvacsim.simulate import structure_of
+
+    for override, key in [
+        ("controller.solver.options={tol: -1}", "controller.solver.options.tol"),
+        ("controller.solver.warm_options={mu_init: 0}", "controller.solver.warm_options.mu_init"),
+    ]:
+        sc = load_scenario(scenarios_dir / "smoke.yaml", [override])
+        with pytest.raises(ScenarioError) as err:
+            make_controller(sc, structure_of(sc))
+        assert err.value.key == key
