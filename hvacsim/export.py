@@ -81,6 +81,13 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         else {**bat.model_dump(exclude={"soc_initial"}), "soc0": data.measurement.soc},
         "pv_curtailment_allowed": True,
         "comfort_penalty_per_kh": st.comfort_penalty_per_kh,
+        # the demand charge: c_D · (peak − peak_so_far_kw), peak ≥ P_T,k of every billed
+        # step k (demand_billed 1) and ≥ peak_so_far_kw (docs/model.md)
+        "demand_charge_per_kw": st.demand_charge_per_kw,
+        "demand_interval": scenario.tariff.demand_interval,
+        "billing_period": scenario.tariff.billing_period,
+        "peak_so_far_kw": data.peak_so_far_kw,
+        "demand_billed": None if data.demand_billed is None else data.demand_billed.tolist(),
         "solver_status": decision.status,
         "objective_value": decision.objective if not decision.failed else None,
     }

@@ -138,6 +138,28 @@ def test_export_later_step(scenarios_dir, smoke_run, tmp_path):
     assert r.exit_code == 2 and "--step" in r.output
 
 
+def test_export_carries_the_demand_charge(scenarios_dir, tmp_path):
+    """At step 6 of the smoke run with a demand charge, the exported peak so far is the
+    highest grid power the run metered in steps 0-5, and every step of the window that
+    lies in the run is billed (billing period: the run)."""
+    import pandas as pd
+
+    from hvacsim.runner import run_scenario
+    from hvacsim.scenario import load_scenario
+
+    charge = ["--set", "tariff.demand_charge_per_kw=0.5"]
+    sc = load_scenario(scenarios_dir / "smoke.yaml", ["tariff.demand_charge_per_kw=0.5"])
+    trace = pd.read_csv(run_scenario(sc, tmp_path / "run", plots=False).out_dir / "trace.csv")
+    out = tmp_path / "p6.json"
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", out, "--step", 6, *charge)
+    assert r.exit_code == 0, r.output
+    p = json.loads(out.read_text())
+    assert p["demand_charge_per_kw"] == 0.5 and p["billing_period"] == "run"
+    assert p["peak_so_far_kw"] == pytest.approx(trace.grid_power_kw[:6].max(), abs=1e-9)
+    w = p["horizon_steps"]
+    assert p["demand_billed"] == [1.0] * 6 + [0.0] * (w - 6)  # 12-step run, 12-step window
+
+
 def test_doctor():
     import sys
     from importlib import metadata
