@@ -33,6 +33,26 @@ VerboseOpt = Annotated[bool, typer.Option("--verbose", "-v", help="debug output"
 RunDirArg = Annotated[Path, typer.Argument(help="a run's output folder")]
 
 
+def _print_version(value: bool) -> None:
+    if value:
+        from hvacsim import __version__
+
+        typer.echo(f"hvacsim {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _options(
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_print_version, is_eager=True, help="print the version and exit"
+        ),
+    ] = False,
+) -> None:
+    """Nonlinear economic MPC of building HVAC with battery, PV and loads."""
+
+
 def _fail(exc: Exception, code: int = 2) -> typer.Exit:
     typer.echo(f"error: {exc}", err=True)
     return typer.Exit(code)

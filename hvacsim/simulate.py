@@ -203,6 +203,19 @@ class ClosedLoop:
         self.measurement = nxt
         self.grid_kw.append(float(meter.grid_power_kw))
         self.k += 1
+        log.debug(
+            "step %d: %s, %s iterations, objective %.6g, %.3f s; flows %s kg/s, battery "
+            "%.4g kW; grid %.4g kW, rooms %s °C",
+            k,
+            decision.status,
+            decision.iterations,
+            decision.objective,
+            decision.solve_time_s,
+            np.round(decision.control.flow_kg_s, 4).tolist(),
+            decision.control.battery_power_kw,
+            meter.grid_power_kw,
+            np.round(now.room_temps_c, 3).tolist(),
+        )
         return rec
 
     def checkpoint(self) -> dict[str, np.ndarray]:

@@ -200,3 +200,17 @@ def test_doctor_compares_the_imported_ipopt_interface_with_the_kept_wheel(
     else:
         assert r.exit_code == 0, r.output
         assert json.loads(r.output)["fast_build_in_use"] is True
+
+
+def test_version_and_verbose(scenarios_dir, tmp_path):
+    from hvacsim import __version__
+
+    r = invoke("--version")
+    assert r.exit_code == 0 and r.output.strip() == f"hvacsim {__version__}"
+    short = ["--set", "time.duration=30min", "--set", "controller.horizon=1h", "--no-plots"]
+    r = invoke("run", scenarios_dir / "smoke.yaml", "--out", tmp_path / "v", "-v", *short)
+    assert r.exit_code == 0, r.output
+    debug = [ln for ln in r.output.splitlines() if ln.startswith("DEBUG: step ")]
+    assert len(debug) == 2 and "optimal" in debug[0] and "rooms [" in debug[0]
+    r = invoke("run", scenarios_dir / "smoke.yaml", "--out", tmp_path / "d", *short)
+    assert r.exit_code == 0 and "DEBUG" not in r.output
