@@ -8,7 +8,6 @@ Computation modules never import this one. Times are shown in the scenario's loc
 from __future__ import annotations
 
 import io
-import re
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -28,7 +27,7 @@ DPI = 120
 
 def zone_names(df: pd.DataFrame) -> list[str]:
     """Return the zones of a trace or plan, from its ``flow_<zone>_kg_s`` columns, in order."""
-    return [m.group(1) for c in df.columns if (m := re.fullmatch(r"flow_(.+)_kg_s", c))]
+    return results.zones_of_columns([str(c) for c in df.columns])
 
 
 def _new_figure(nrows: int = 1, **kw: Any) -> tuple[Figure, Any]:
@@ -132,7 +131,7 @@ def temperature_figure(
     lo, hi = trace["temp_min_c"].astype(float), trace["temp_max_c"].astype(float)
     shown = [trace["outdoor_temp_c"]]
     for i, z in enumerate(zone_names(trace)):
-        col = f"temp_{z}_c"
+        col = results.node_temp_column(z)
         ax.plot(t, trace[col], color=f"C{i}", lw=1.8, label=f"{z} (closed loop)")
         shown.append(trace[col])
         if plan is not None and col in plan:
@@ -171,7 +170,7 @@ def hvac_figure(trace: pd.DataFrame, tz: str = "UTC") -> Figure:
     _steps(ax_p, t, trace["fan_power_kw"], lw=1.0, label="fan")
     _steps(ax_p, t, trace["chiller_power_kw"], lw=1.0, label="chiller")
     for i, z in enumerate(zone_names(trace)):
-        _steps(ax_f, t, trace[f"flow_{z}_kg_s"], color=f"C{i}", label=z)
+        _steps(ax_f, t, trace[results.zone_flow_column(z)], color=f"C{i}", label=z)
     occupied = trace["occupied"].fillna(0) > 0.5
     for ax in (ax_p, ax_f):
         _step_fill(
@@ -363,7 +362,7 @@ def comparison_figure(
         t = _times(tr, tz)
         for j, z in enumerate(zone_names(tr)):
             label = name if j == 0 else f"{name} ({z})"
-            col = tr[f"temp_{z}_c"].astype(float)
+            col = tr[results.node_temp_column(z)].astype(float)
             ax_t.plot(t, col, color=f"C{i}", ls=styles[j % len(styles)], lw=1.5, label=label)
             shown.append(col)
         _steps(ax_p, t, tr["grid_power_kw"], color=f"C{i}", lw=1.3, label=name)

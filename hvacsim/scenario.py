@@ -333,12 +333,42 @@ class BuildingConfig(_Model):
             )
         return self
 
+    @model_validator(mode="after")
+    def _column_names(self) -> BuildingConfig:
+        _refuse_column_clashes(list(self.nodes), list(self.zones))
+        return self
+
     def initial_temps_c(self) -> list[float]:
         """Return the initial temperature of each node, in node order [°C]."""
         return [
             self.initial_temp_c if n.initial_temp_c is None else n.initial_temp_c
             for n in self.nodes.values()
         ]
+
+
+def _refuse_column_clashes(nodes: list[str], zones: list[str]) -> None:
+    """Refuse a node or zone whose name would make a column that trace.csv already has.
+
+    Parameters
+    ----------
+    nodes, zones
+        The building's node and zone names (``building.nodes``, ``building.zones``).
+
+    Raises
+    ------
+    KeyedError
+        Naming the node (``nodes.<name>``) or zone (``zones.<name>``) and the column.
+    """
+    from hvacsim.io.results import column_clashes
+
+    clashes = column_clashes(nodes, zones)
+    if clashes:
+        what, name, column = clashes[0]
+        raise KeyedError(
+            (f"{what}s", name),  # a tuple: the name may hold a dot
+            f"{what} name {name!r} is reserved: its column {column!r} is already a column "
+            f"of trace.csv and plan.csv; rename the {what}",
+        )
 
 
 # ---------------------------------------------------------------------- schedules

@@ -210,6 +210,51 @@ def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> 
         raise
 
 
+# the columns named after the scenario's nodes and zones: (prefix, suffix) around the name
+NODE_TEMP_COLUMN = ("temp_", "_c")  # a node's temperature [°C]
+ZONE_FLOW_COLUMN = ("flow_", "_kg_s")  # a zone's supply-air flow [kg/s]
+ZONE_VIOLATION_COLUMN = ("comfort_violation_", "_k")  # a zone's comfort violation [K]
+
+
+def node_temp_column(node: str) -> str:
+    """Return the column of a node's temperature, ``temp_<node>_c``."""
+    prefix, suffix = NODE_TEMP_COLUMN
+    return f"{prefix}{node}{suffix}"
+
+
+def zone_flow_column(zone: str) -> str:
+    """Return the column of a zone's supply-air flow, ``flow_<zone>_kg_s``."""
+    prefix, suffix = ZONE_FLOW_COLUMN
+    return f"{prefix}{zone}{suffix}"
+
+
+def zone_violation_column(zone: str) -> str:
+    """Return the column of a zone's comfort violation, ``comfort_violation_<zone>_k``."""
+    prefix, suffix = ZONE_VIOLATION_COLUMN
+    return f"{prefix}{zone}{suffix}"
+
+
+def zones_of_columns(columns: Sequence[str]) -> list[str]:
+    """Return the zones of a trace or plan, from its ``flow_<zone>_kg_s`` columns, in order.
+
+    Parameters
+    ----------
+    columns
+        The column names of trace.csv or plan.csv.
+
+    Returns
+    -------
+    list of str
+        The zone names, inverting :func:`zone_flow_column`.
+    """
+    prefix, suffix = ZONE_FLOW_COLUMN
+    return [
+        c[len(prefix) : -len(suffix)]
+        for c in columns
+        if c.startswith(prefix) and c.endswith(suffix) and len(c) > len(prefix) + len(suffix)
+    ]
+
+
 def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
     """Return the columns of trace.csv, in order.
 
@@ -224,7 +269,18 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
     -------
     list of str
         The column names.
+
+    Raises
+    ------
+    ValueError
+        If two columns would have the same name (:func:`column_clashes`): a node named
+        ``min``, say, whose ``temp_min_c`` is the comfort band's column.
     """
+    _refuse_clashes(node_names, zone_names)
+    return _trace_columns(node_names, zone_names)
+
+
+def _trace_columns(node_names: Sequence[str], zone_names: Sequence[str]) -> list[str]:
     return [
         "time",
         "step",
@@ -237,8 +293,8 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
         "outdoor_temp_c_forecast",
         "solar_w_m2_forecast",
         "internal_gain_w_forecast",
-        *[f"temp_{n}_c" for n in node_names],
-        *[f"flow_{z}_kg_s" for z in zone_names],
+        *[node_temp_column(n) for n in node_names],
+        *[zone_flow_column(z) for z in zone_names],
         "fan_power_kw",
         "chiller_power_kw",
         "hvac_power_kw",
@@ -252,7 +308,7 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
         "pv_curtailed_kw",
         "price_per_kwh",
         "cost",
-        *[f"comfort_violation_{z}_k" for z in zone_names],
+        *[zone_violation_column(z) for z in zone_names],
         "objective",
         "solve_time_s",
         "solver_time_s",
@@ -261,6 +317,50 @@ def trace_columns(node_names: list[str], zone_names: list[str]) -> list[str]:
         "solver_retried_cold",
         "iterations",
     ]
+
+
+# the columns of trace.csv named by no node or zone (plan.csv's are among them)
+FIXED_COLUMNS = tuple(_trace_columns([], []))
+
+
+def column_clashes(
+    node_names: Sequence[str], zone_names: Sequence[str]
+) -> list[tuple[str, str, str]]:
+    """Return the nodes and zones whose column would be another column of trace.csv.
+
+    A name clashes when the column made from it (``temp_<node>_c``, ``flow_<zone>_kg_s``,
+    ``comfort_violation_<zone>_k``) is a fixed column (node ``min``: ``temp_min_c``, the
+    comfort band's lower limit) or the column of another name. plan.csv's columns are
+    trace.csv's, so a scheme free of clashes in trace.csv is free of them in plan.csv.
+
+    Parameters
+    ----------
+    node_names
+        The building's thermal nodes.
+    zone_names
+        Its zones.
+
+    Returns
+    -------
+    list of tuple
+        ``(what, name, column)`` for each clash, ``what`` being ``"node"`` or ``"zone"``;
+        empty if every column name is unique.
+    """
+    made = [("node", n, node_temp_column(n)) for n in node_names]
+    for col in (zone_flow_column, zone_violation_column):
+        made += [("zone", z, col(z)) for z in zone_names]
+    count: dict[str, int] = {}
+    for c in _trace_columns(node_names, zone_names):
+        count[c] = count.get(c, 0) + 1
+    return [(what, name, column) for what, name, column in made if count[column] > 1]
+
+
+def _refuse_clashes(node_names: Sequence[str], zone_names: Sequence[str]) -> None:
+    """Raise ValueError if a node or zone name makes a column that already exists."""
+    clashes = column_clashes(node_names, zone_names)
+    if clashes:
+        what, name, column = clashes[0]
+        raise ValueError(f"{what} {name!r} would make a second column {column!r}")
 
 
 def _fmt(v: Any) -> Any:
@@ -347,7 +447,13 @@ def plan_frame(
     -------
     pandas.DataFrame
         W + 1 rows, columns named as in trace.csv.
+
+    Raises
+    ------
+    ValueError
+        If a node or zone name makes a column that already exists (:func:`column_clashes`).
     """
+    _refuse_clashes(node_names, zone_names)
     W = data.horizon_steps
     nan_w = np.full(1, np.nan)
 
@@ -360,9 +466,9 @@ def plan_frame(
     for e, name in enumerate(("outdoor_temp_c", "solar_w_m2", "internal_gain_w")):
         df[f"{name}_forecast"] = ext(data.disturbances[:, e])
     for i, n in enumerate(node_names):
-        df[f"temp_{n}_c"] = plan.temps_c[:, i]
+        df[node_temp_column(n)] = plan.temps_c[:, i]
     for z, name in enumerate(zone_names):
-        df[f"flow_{name}_kg_s"] = ext(plan.flow_kg_s[:, z])
+        df[zone_flow_column(name)] = ext(plan.flow_kg_s[:, z])
     df["fan_power_kw"] = ext(plan.fan_power_kw)
     df["chiller_power_kw"] = ext(plan.chiller_power_kw)
     df["hvac_power_kw"] = ext(plan.hvac_power_kw)
@@ -375,7 +481,7 @@ def plan_frame(
     df["price_per_kwh"] = ext(data.price_per_kwh)
     df["cost"] = ext(data.price_per_kwh * plan.grid_power_kw * dt_h)
     for z, name in enumerate(zone_names):
-        df[f"comfort_violation_{name}_k"] = plan.slack_k[:, z]
+        df[zone_violation_column(name)] = plan.slack_k[:, z]
     return df
 
 

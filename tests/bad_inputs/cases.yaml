@@ -270,3 +270,9 @@
 - file: linearisation-flow-outside-range.yaml
   fragment: 'lies outside the flow range'
   key: 'controller.linearisation.flow_kg_s'
+- file: node-named-min.yaml
+  fragment: "node name 'min' is reserved: its column 'temp_min_c'"
+  key: 'building.nodes.min'
+- file: zone-named-max.yaml
+  fragment: "node name 'max' is reserved: its column 'temp_max_c'"
+  key: 'building.nodes.max'
