@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -19,6 +20,8 @@ from hvacsim.simulate import ClosedLoop, StepRecord
 from hvacsim.system import Measurement
 
 log = logging.getLogger("hvacsim")
+
+StepCallback = Callable[[dict[str, Any]], None]
 
 
 def trace_row(rec: StepRecord, loop: ClosedLoop) -> dict[str, Any]:
@@ -118,6 +121,10 @@ def run_scenario(
 ) -> RunResult:
     """Simulate ``scenario`` and write every output into ``out_dir``.
 
+    The folder is locked (:class:`hvacsim.io.results.FolderLock`) from before anything
+    in it is touched until the run ends, however it ends: a second run, ``force`` or
+    resume of the folder meanwhile is refused.
+
     Parameters
     ----------
     scenario
@@ -148,17 +155,52 @@ def run_scenario(
     SolverUnavailableError
         If the configured solver cannot be loaded (before any output is written).
     OutputExistsError
-        If ``out_dir`` holds an earlier run and ``force`` is not set.
+        If ``out_dir`` holds an earlier run and ``force`` is not set, or another process
+        is writing it (the message names its PID).
     """
     out = Path(out_dir)
+    if resume:
+        return _resume(out, scenario, plots=plots, on_step=on_step)
     # everything that can refuse the scenario (data files, controller settings, the
     # solver) does so before any output folder is made
     loop = ClosedLoop(scenario)
-    if resume:
-        saved, kept_rows = results.prepare_resume(out)
-    else:
+    with results.FolderLock(out):  # before anything in the folder is touched
         out = results.prepare_out_dir(out, force)
         (out / REPORT).unlink(missing_ok=True)  # hvacsim's own: an earlier run's report
+        return _run(loop, out, plots=plots, on_step=on_step)
+
+
+def _resume(
+    out: Path, scenario: Scenario | None, *, plots: bool, on_step: StepCallback | None
+) -> RunResult:
+    """Continue the interrupted run in ``out``, holding its folder's lock throughout.
+
+    ``scenario`` None: the folder's scenario.resolved.yaml, read once the folder is
+    locked.
+    """
+    from hvacsim.scenario import load_scenario
+
+    results.check_resumable(out)  # its message for a folder that does not exist
+    with results.FolderLock(out, create=False):
+        results.check_resumable(out)  # again: the holder before may have finished it
+        if scenario is None:
+            scenario = load_scenario(out / results.RESOLVED)
+        loop = ClosedLoop(scenario)
+        return _run(loop, out, plots=plots, on_step=on_step, resume=True)
+
+
+def _run(
+    loop: ClosedLoop,
+    out: Path,
+    *,
+    plots: bool,
+    on_step: StepCallback | None,
+    resume: bool = False,
+) -> RunResult:
+    """Run ``loop`` into the folder ``out``, which this process has locked."""
+    scenario = loop.scenario
+    if resume:
+        saved, kept_rows = results.prepare_resume(out)
     handler = _file_logger(out / results.LOG, append=resume)
     root = logging.getLogger("hvacsim")
     root.addHandler(handler)
@@ -271,7 +313,8 @@ def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
     The scenario is the folder's scenario.resolved.yaml; the plant state and whatever
     the controller carries between steps (its plan and multipliers for the warm start)
     come from the checkpoint, so the finished trace is the one an uninterrupted run
-    would have written (timing columns aside).
+    would have written (timing columns aside). The folder is locked as
+    :func:`run_scenario` locks it, from before the checkpoint is read until the end.
 
     Parameters
     ----------
@@ -286,13 +329,14 @@ def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
     -------
     RunResult
         The folder and the finished run's KPIs.
-    """
-    from hvacsim.scenario import load_scenario
 
-    out = Path(out_dir)
-    results.check_resumable(out)
-    scenario = load_scenario(out / results.RESOLVED)
-    return run_scenario(scenario, out, plots=plots, on_step=on_step, resume=True)
+    Raises
+    ------
+    OutputExistsError
+        If ``out_dir`` holds no interrupted run, or another process is writing it (the
+        message names its PID).
+    """
+    return _resume(Path(out_dir), None, plots=plots, on_step=on_step)
 
 
 def default_out_dir(scenario: Scenario) -> Path:

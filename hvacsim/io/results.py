@@ -2,16 +2,21 @@
 
 Column names are stable: other tools and the tests read them (docs/glossary.md).
 Every file but the streamed trace is written atomically (temporary file + rename).
+A folder is written by one process at a time: it holds a :class:`FolderLock` while it
+does.
 """
 
 from __future__ import annotations
 
 import csv
+import errno
 import io
 import json
+import logging
 import math
 import os
 import tempfile
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -22,6 +27,13 @@ import pandas as pd
 from hvacsim.errors import OutputExistsError
 from hvacsim.system import Plan, StepData
 
+try:
+    import fcntl
+except ImportError:  # pragma: no cover - not POSIX: FolderLock warns that it cannot lock
+    fcntl = None  # type: ignore[assignment]
+
+log = logging.getLogger("hvacsim")
+
 TRACE = "trace.csv"
 PLAN = "plan.csv"
 KPIS = "kpis.json"
@@ -30,13 +42,152 @@ LOG = "run.log"
 CHECKPOINT = "checkpoint.npz"
 FIGURES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
 OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, LOG, CHECKPOINT, *FIGURES)
+LOCK = ".hvacsim.lock"
+
+
+class FolderLock:
+    """An exclusive lock of a folder that one hvacsim process writes (a run, a sweep).
+
+    It is an OS file lock (``flock``) of the file :data:`LOCK` in the folder, which
+    holds the owner's PID for the message a second process gets. The lock belongs to
+    the process: the OS releases it when the process ends in any way, ``kill -9``
+    included, so a lock file left by a dead process does not block (its PID is only
+    read for messages, never trusted). :meth:`release` removes the file.
+
+    Use it as a context manager around everything that touches the folder::
+
+        with FolderLock(out):
+            ...
+
+    Parameters
+    ----------
+    folder
+        The folder to lock.
+    create
+        Make the folder (and its parents) if it is missing; otherwise a missing folder
+        is an error.
+    what
+        What the folder holds, for the message (e.g. "run", "sweep").
+    """
+
+    def __init__(self, folder: Path | str, *, create: bool = True, what: str = "run") -> None:
+        self.folder = Path(folder)
+        self.path = self.folder / LOCK
+        self.create = create
+        self.what = what
+        self._fd: int | None = None
+
+    @property
+    def held(self) -> bool:
+        """Whether this object holds the lock now."""
+        return self._fd is not None
+
+    def acquire(self) -> FolderLock:
+        """Take the lock, or fail at once if another process holds it.
+
+        Returns
+        -------
+        FolderLock
+            This lock, held.
+
+        Raises
+        ------
+        OutputExistsError
+            If another process holds the lock (the message names its PID), the folder
+            is missing (and ``create`` is not set), or it is not a folder.
+        """
+        if self._fd is not None:
+            raise RuntimeError(f"{self.path} is already held by this lock")
+        if self.folder.exists() and not self.folder.is_dir():
+            raise OutputExistsError(f"{self.folder} exists and is not a folder")
+        if self.create:
+            self.folder.mkdir(parents=True, exist_ok=True)
+        elif not self.folder.is_dir():
+            raise OutputExistsError(f"{self.folder}: no folder of that name")
+        if fcntl is None:  # pragma: no cover - not POSIX
+            log.warning(
+                "this system has no flock: %s is not locked against another hvacsim "
+                "process writing it at the same time",
+                self.folder,
+            )
+            return self
+        while True:
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+            try:
+                fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            except OSError as exc:
+                os.close(fd)
+                if exc.errno not in (errno.EAGAIN, errno.EWOULDBLOCK, errno.EACCES):
+                    raise
+                raise OutputExistsError(self._in_use_message()) from None
+            # the previous holder removes the file as it releases the lock: if it did
+            # so after this process opened it, the lock is of a file no longer there
+            try:
+                same = os.path.samestat(os.fstat(fd), os.stat(self.path))
+            except FileNotFoundError:
+                same = False
+            if same:
+                break
+            os.close(fd)
+        os.ftruncate(fd, 0)
+        os.write(fd, f"{os.getpid()}\n".encode())
+        self._fd = fd
+        return self
+
+    def release(self) -> None:
+        """Remove the lock file and release the lock (nothing if it is not held)."""
+        if self._fd is None:
+            return
+        fd, self._fd = self._fd, None
+        try:
+            self.path.unlink(missing_ok=True)  # while still held: no one else removes it
+        finally:
+            os.close(fd)  # releases the lock
+
+    def _in_use_message(self) -> str:
+        pid = _holder_pid(self.path)
+        who = f"PID {pid}" if pid is not None else "its PID not yet written"
+        return (
+            f"{self.folder} is in use by another hvacsim process ({who}, which holds "
+            f"{self.path.name}): a {self.what} folder is written by one process at a time; "
+            "wait for that one to end (or stop it), or use another folder"
+        )
+
+    def __enter__(self) -> FolderLock:
+        """Take the lock (:meth:`acquire`)."""
+        return self.acquire()
+
+    def __exit__(self, *exc: object) -> None:
+        """Release the lock, whether or not the block raised."""
+        self.release()
+
+
+def _holder_pid(path: Path, wait_s: float = 0.5) -> int | None:
+    """Read the PID in a lock file; None if there is none after ``wait_s`` [s].
+
+    The holder writes its PID just after taking the lock: a second process that fails
+    in between finds the file empty for a moment.
+    """
+    deadline = time.monotonic() + wait_s
+    while True:
+        try:
+            text = path.read_text(encoding="ascii", errors="replace").strip()
+        except OSError:
+            text = ""
+        if text.isdigit():
+            return int(text)
+        if time.monotonic() >= deadline:
+            return None
+        time.sleep(0.02)
 
 
 def prepare_out_dir(path: Path, force: bool) -> Path:
     """Create the output folder; refuse to overwrite a previous run unless ``force``.
 
     With ``force`` only hvacsim's own output files are removed; anything else a user
-    put in the folder is left alone.
+    put in the folder is left alone. Call it with the folder locked
+    (:class:`FolderLock`): ``force`` then never removes the files of a run that another
+    process is still writing.
 
     Parameters
     ----------
@@ -143,6 +294,7 @@ def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
 
     The trace keeps the rows of the steps that the checkpoint holds: a partial last
     line, or a row written after the last checkpoint, is dropped (that step runs again).
+    Call it with the folder locked (:class:`FolderLock`).
 
     Parameters
     ----------

@@ -340,27 +340,6 @@ def carry_over(
 
 # ------------------------------------------------------------------------- engine
 @contextlib.contextmanager
-def _locked(out: Path) -> Iterator[None]:
-    """Hold an exclusive lock on the sweep folder (released by the OS even on kill -9)."""
-    fh = open(out / store.LOCK, "a+")  # noqa: SIM115
-    try:
-        try:
-            import fcntl
-        except ImportError:  # pragma: no cover - not POSIX
-            fcntl = None  # type: ignore[assignment]
-        if fcntl is not None:
-            try:
-                fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            except BlockingIOError:
-                raise HvacsimError(
-                    f"another hvacsim sweep is writing {out}; wait for it or use another --out"
-                ) from None
-        yield
-    finally:
-        fh.close()
-
-
-@contextlib.contextmanager
 def _sweep_log(out: Path) -> Iterator[None]:
     handler = logging.FileHandler(out / store.LOG, mode="a", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
@@ -636,10 +615,9 @@ def run_sweep(
     pv = resolve_pivot(spec, pivot, cases)
     plot = resolve_plot(spec, cases)
     out = Path(out_dir) if out_dir is not None else Path("results") / spec.name
-    if out.exists() and not out.is_dir():
-        raise HvacsimError(f"{out} exists and is not a folder")
-    out.mkdir(parents=True, exist_ok=True)
-    with _locked(out), _sweep_log(out):
+    # one process writes a sweep folder: a second sweep of it stops here (the lock is
+    # released by the OS even on kill -9)
+    with results.FolderLock(out, what="sweep"), _sweep_log(out):
         results.write_atomic(out / store.SPEC_COPY, spec.text)
         stale = (
             sorted(

@@ -1,8 +1,9 @@
 """The sweep folder on disk: case folders and their done markers, summary.csv, table.md.
 
-Only the process that owns the sweep folder writes here. A case folder
-``DIR/cases/<id>/`` is *complete* once its marker ``done.json`` exists, holds the
-scenario hash of the case and lists files that are all there with the recorded sizes.
+Only the process that holds the sweep folder's lock (:class:`hvacsim.io.results.FolderLock`,
+taken by :func:`hvacsim.sweep.run_sweep`) writes here. A case folder ``DIR/cases/<id>/``
+is *complete* once its marker ``done.json`` exists, holds the scenario hash of the case
+and lists files that are all there with the recorded sizes.
 The marker is removed first and written last (atomically), so a sweep killed at any
 moment leaves either a complete folder or one that is run again.
 """
@@ -30,7 +31,6 @@ TABLE = "table.md"
 FIGURE = "sweep.png"
 LOG = "sweep.log"
 SPEC_COPY = "sweep.yaml"
-LOCK = ".sweep.lock"
 log = logging.getLogger(__name__)
 _SAFE_NAME = re.compile(r"^[A-Za-z0-9_][A-Za-z0-9_.-]*$")
 
