@@ -108,18 +108,19 @@ def bill_kpis(
     """Compute the electricity bill of a trace: energy cost, demand cost and their sum.
 
     The demand of a billing period (the run, or each local calendar month) is the
-    highest mean grid power over one demand interval. The schema requires the step to
-    be a whole number of demand intervals, and the grid power is held over each step,
-    so every interval's mean is the grid power of the step that holds it and the
-    demand is the period's highest ``grid_power_kw``.
+    highest mean grid power over one demand interval. With a demand charge the step
+    must be a whole number of demand intervals (the schema refuses anything else): the
+    grid power is held over each step, so every interval's mean is the grid power of the
+    step that holds it and the demand is the period's highest ``grid_power_kw``.
     demand_cost = demand_charge_per_kw · Σ over periods of the period's demand.
+    Without a demand charge nothing but energy is billed, and any step will do.
 
     Parameters
     ----------
     trace
         The closed loop's trace.csv, one row per step.
     demand_charge_per_kw
-        The demand charge [currency/kW] per billing period.
+        The demand charge [currency/kW] per billing period; 0: none.
     billing_period
         ``"run"`` (one period) or ``"month"`` (local calendar months).
     timezone
@@ -127,37 +128,43 @@ def bill_kpis(
     demand_interval_h
         The interval the demand is averaged over [h].
     dt_h
-        The step [h], a whole number of demand intervals.
+        The step [h]; with a demand charge, a whole number of demand intervals.
 
     Returns
     -------
     dict
         ``energy_cost``, ``demand_cost``, ``total_bill`` [currency],
         ``demand_charge_per_kw`` [currency/kW] and ``billing_periods``: per period its
-        name, ``peak_demand_kw`` [kW] and ``demand_cost`` [currency].
+        name, ``peak_demand_kw`` [kW] and ``demand_cost`` [currency] (empty without a
+        demand charge).
 
     Raises
     ------
     ValueError
-        If the step is shorter than the demand interval.
+        If there is a demand charge and the step is not a whole number of demand
+        intervals.
     """
-    if dt_h + 1e-12 < demand_interval_h:
-        raise ValueError("the step must be a whole number of demand intervals")
     energy = float(trace["cost"].sum())
-    grid = trace["grid_power_kw"].astype(float).to_numpy()
-    times = pd.DatetimeIndex(pd.to_datetime(trace["time"], format="ISO8601", utc=True))
-    labels = billing_periods(times.tz_convert(timezone), billing_period)
     periods: list[dict[str, Any]] = []  # kpis.json's billing_periods
-    for label in dict.fromkeys(labels):  # in order of appearance
-        sel = labels == label
-        peak = float(grid[sel].max())
-        periods.append(
-            {
-                "period": str(label),
-                "peak_demand_kw": peak,
-                "demand_cost": demand_charge_per_kw * peak,
-            }
-        )
+    if demand_charge_per_kw > 0:
+        intervals = dt_h / demand_interval_h  # demand intervals in a step
+        if intervals < 1 - 1e-9 or abs(intervals - round(intervals)) > 1e-9:
+            raise ValueError(
+                f"a demand charge needs a step ({dt_h * 60:g} min) that is a whole number of "
+                f"demand intervals ({demand_interval_h * 60:g} min)"
+            )
+        grid = trace["grid_power_kw"].astype(float).to_numpy()
+        times = pd.DatetimeIndex(pd.to_datetime(trace["time"], format="ISO8601", utc=True))
+        labels = billing_periods(times.tz_convert(timezone), billing_period)
+        for label in dict.fromkeys(labels):  # in order of appearance
+            peak = float(grid[labels == label].max())
+            periods.append(
+                {
+                    "period": str(label),
+                    "peak_demand_kw": peak,
+                    "demand_cost": demand_charge_per_kw * peak,
+                }
+            )
     demand = float(sum(p["demand_cost"] for p in periods))
     return {
         "energy_cost": energy,

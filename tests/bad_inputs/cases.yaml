@@ -276,3 +276,6 @@
 - file: zone-named-max.yaml
   fragment: "node name 'max' is reserved: its column 'temp_max_c'"
   key: 'building.nodes.max'
+- file: demand-charge-with-5-minute-steps.yaml
+  fragment: 'must divide time.step (5min)'
+  key: 'tariff.demand_interval'

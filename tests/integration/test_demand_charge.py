@@ -222,3 +222,29 @@ def test_hourly_steps_with_a_15_minute_demand_interval_are_accepted():
         SMOKE, ["tariff.demand_charge_per_kw=1", "time.step=1h", "controller.horizon=3h"]
     )
     assert sc.tariff.demand_interval == "15min"
+
+
+def five_minute_trace() -> pd.DataFrame:
+    times = pd.date_range("2026-07-15 16:50", periods=6, freq="5min", tz="America/Los_Angeles")
+    grid = np.array([1.0, 2.0, 6.0, 0.0, 3.0, 4.0])  # [kW]
+    price = np.array([0.1, 0.1, 0.2, 0.2, 0.2, 0.2])  # [USD/kWh], 17:00 is peak price
+    return pd.DataFrame(
+        {"time": [t.isoformat() for t in times], "grid_power_kw": grid, "cost": price * grid / 12}
+    )
+
+
+def test_bill_kpis_of_five_minute_steps_without_a_charge_is_the_energy_bill():
+    # (0.1·1 + 0.1·2 + 0.2·6 + 0 + 0.2·3 + 0.2·4) kW·USD/kWh · 1/12 h = 2.9/12 USD
+    k = bill_kpis(five_minute_trace(), 0.0, "run", "America/Los_Angeles", 0.25, 5 / 60)
+    assert k["energy_cost"] == pytest.approx(2.9 / 12, rel=1e-12)
+    assert k["demand_cost"] == 0.0 and k["total_bill"] == pytest.approx(2.9 / 12, rel=1e-12)
+    assert k["billing_periods"] == []
+
+
+@pytest.mark.parametrize(
+    "dt_h, interval_h",
+    [(5 / 60, 0.25), (10 / 60, 0.25), (1.0, 0.75)],  # shorter, shorter, no whole number
+)
+def test_bill_kpis_refuses_a_charge_on_steps_that_hold_no_whole_demand_interval(dt_h, interval_h):
+    with pytest.raises(ValueError, match="whole number of demand intervals"):
+        bill_kpis(five_minute_trace(), 2.0, "run", "UTC", interval_h, dt_h)
