@@ -12,10 +12,11 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.checks import scenario_warnings
+from hvacsim.errors import ScenarioError
 from hvacsim.io import results
 from hvacsim.kpis import bill_kpis, compute_kpis
 from hvacsim.report import REPORT, write_report
-from hvacsim.scenario import Scenario, dump_scenario, parse_duration
+from hvacsim.scenario import Scenario, data_file_keys, dump_scenario, parse_duration, value_at
 from hvacsim.simulate import ClosedLoop, StepRecord
 from hvacsim.system import Measurement
 
@@ -164,9 +165,11 @@ def run_scenario(
     # everything that can refuse the scenario (data files, controller settings, the
     # solver) does so before any output folder is made
     loop = ClosedLoop(scenario)
+    inputs = _input_sha256(scenario)  # of the files the loop has just read
     with results.FolderLock(out):  # before anything in the folder is touched
         out = results.prepare_out_dir(out, force)
         (out / REPORT).unlink(missing_ok=True)  # hvacsim's own: an earlier run's report
+        results.write_inputs(out, inputs)
         return _run(loop, out, plots=plots, on_step=on_step)
 
 
@@ -185,8 +188,103 @@ def _resume(
         results.check_resumable(out)  # again: the holder before may have finished it
         if scenario is None:
             scenario = load_scenario(out / results.RESOLVED)
+        _check_inputs(out, scenario)  # before the loop reads them
         loop = ClosedLoop(scenario)
         return _run(loop, out, plots=plots, on_step=on_step, resume=True)
+
+
+def _data_files(scenario: Scenario) -> dict[str, str]:
+    """Return the data files that ``scenario`` names: dotted key -> path."""
+    found = {key: value_at(scenario, key) for key in data_file_keys()}
+    return {key: path for key, path in found.items() if isinstance(path, str)}
+
+
+def _input_sha256(scenario: Scenario) -> dict[str, str]:
+    """Return the SHA-256 of each data file that ``scenario`` names, by its key."""
+    digests = {}
+    for key, path in _data_files(scenario).items():
+        try:
+            digests[key] = results.file_sha256(path)
+        except OSError as exc:
+            raise ScenarioError(
+                f"cannot read the file: {exc.strerror}", file=path, key=key
+            ) from None
+    return digests
+
+
+def _check_inputs(out: Path, scenario: Scenario) -> None:
+    """Refuse to resume the run in ``out`` unless its data files are those it started with.
+
+    A file is the same if its contents have the SHA-256 that inputs.json recorded when
+    the run started (its path may differ: a moved checkout resumes).
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file and its key: a file changed, missing or unreadable, or a data
+        file the scenario names now but did not then (or the other way round); several
+        such files are listed in one message.
+    """
+    started = results.read_inputs(out)
+    files = _data_files(scenario)
+    problems: list[ScenarioError] = []
+    again = f"put it back as it was to resume, or start the run in {out} again (--force)"
+    order = {key: i for i, key in enumerate(data_file_keys())}  # the schema's order
+    for key in sorted(set(started) | set(files), key=lambda k: (order.get(k, len(order)), k)):
+        path = files.get(key)
+        if path is None:
+            problems.append(
+                ScenarioError(
+                    f"the run started with a data file here (SHA-256 {started[key][:12]}…) "
+                    "that the scenario no longer names",
+                    file=str(out / results.RESOLVED),
+                    key=key,
+                )
+            )
+            continue
+        if key not in started:
+            problems.append(
+                ScenarioError(
+                    "the run started without a data file here: resuming would mix data the "
+                    f"first steps did not see; start the run in {out} again (--force)",
+                    file=path,
+                    key=key,
+                )
+            )
+            continue
+        try:
+            now = results.file_sha256(path)
+        except FileNotFoundError:
+            problems.append(
+                ScenarioError(
+                    f"file not found; the run started with it (SHA-256 {started[key][:12]}…): "
+                    + again,
+                    file=path,
+                    key=key,
+                )
+            )
+            continue
+        except OSError as exc:
+            problems.append(
+                ScenarioError(f"cannot read the file: {exc.strerror}", file=path, key=key)
+            )
+            continue
+        if now != started[key]:
+            problems.append(
+                ScenarioError(
+                    f"changed since the run started (SHA-256 {started[key][:12]}… then, "
+                    f"{now[:12]}… now): resuming would mix its old and new data; " + again,
+                    file=path,
+                    key=key,
+                )
+            )
+    if len(problems) == 1:
+        raise problems[0]
+    if problems:
+        listed = "\n".join(f"  {p}" for p in problems)
+        raise ScenarioError(
+            f"{len(problems)} data files are not those the run in {out} started with:\n{listed}"
+        )
 
 
 def _run(

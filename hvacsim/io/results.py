@@ -10,11 +10,13 @@ from __future__ import annotations
 
 import csv
 import errno
+import hashlib
 import io
 import json
 import logging
 import math
 import os
+import stat
 import tempfile
 import time
 from collections.abc import Sequence
@@ -24,7 +26,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from hvacsim.errors import OutputExistsError
+from hvacsim.errors import OutputExistsError, ScenarioError
 from hvacsim.system import Plan, StepData
 
 try:
@@ -40,8 +42,10 @@ KPIS = "kpis.json"
 RESOLVED = "scenario.resolved.yaml"
 LOG = "run.log"
 CHECKPOINT = "checkpoint.npz"
+INPUTS = "inputs.json"
+INPUTS_FORMAT = 1
 FIGURES = ("fig_temperature.png", "fig_hvac.png", "fig_power.png")
-OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, LOG, CHECKPOINT, *FIGURES)
+OUTPUT_FILES = (TRACE, PLAN, KPIS, RESOLVED, INPUTS, LOG, CHECKPOINT, *FIGURES)
 LOCK = ".hvacsim.lock"
 
 
@@ -329,6 +333,84 @@ def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
     if kept != raw:
         write_atomic(out / TRACE, kept)
     return saved, steps
+
+
+def file_sha256(path: Path | str) -> str:
+    """Return the SHA-256 of a file's bytes, as 64 hexadecimal digits.
+
+    The digest of a data file's contents that a run's inputs.json holds; it is the one
+    that a sweep's scenario hash (:func:`hvacsim.sweep.scenario_hash`) takes of a data
+    file, too.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be read or is not a regular file (a folder, a FIFO: opened
+        without blocking, so that a FIFO with no writer does not hang the caller).
+    """
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    try:
+        regular = stat.S_ISREG(os.fstat(fd).st_mode)
+    except BaseException:
+        os.close(fd)
+        raise
+    if not regular:
+        os.close(fd)
+        raise OSError(errno.EINVAL, "not a regular file", str(path))
+    with os.fdopen(fd, "rb") as fh:
+        return hashlib.file_digest(fh, "sha256").hexdigest()
+
+
+def write_inputs(out: Path, sha256: dict[str, str]) -> None:
+    """Record the data files a run starts with: inputs.json, written atomically.
+
+    Parameters
+    ----------
+    out
+        The run folder.
+    sha256
+        By the dotted scenario key that names the file (``weather.csv``), the SHA-256
+        of its contents (:func:`file_sha256`); empty for a scenario without data files.
+    """
+    write_json(
+        Path(out) / INPUTS, {"format": INPUTS_FORMAT, "sha256": dict(sorted(sha256.items()))}
+    )
+
+
+def read_inputs(out: Path) -> dict[str, str]:
+    """Read what :func:`write_inputs` recorded: the SHA-256 by scenario key.
+
+    Raises
+    ------
+    ScenarioError
+        If inputs.json is missing (a run started by an earlier hvacsim, which did not
+        record its data files) or is not such a record.
+    """
+    path = Path(out) / INPUTS
+    try:
+        record = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ScenarioError(
+            "missing: the run was started by an earlier hvacsim, which did not record the "
+            "SHA-256 of its data files, so a resume cannot tell whether they changed; run "
+            "the scenario again instead of resuming it",
+            file=str(path),
+        ) from None
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise ScenarioError(f"unreadable ({exc}); run the scenario again", file=str(path)) from None
+    digests = record.get("sha256") if isinstance(record, dict) else None
+    if (
+        not isinstance(record, dict)
+        or record.get("format") != INPUTS_FORMAT
+        or not isinstance(digests, dict)
+        or not all(isinstance(k, str) and isinstance(v, str) for k, v in digests.items())
+    ):
+        raise ScenarioError(
+            f"expected {{format: {INPUTS_FORMAT}, sha256: {{key: digest}}}}, the record of a "
+            "run's data files; run the scenario again",
+            file=str(path),
+        )
+    return digests
 
 
 def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> None:

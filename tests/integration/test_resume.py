@@ -146,3 +146,94 @@ def test_a_checkpoint_of_another_format_is_refused_clearly(scenarios_dir, tmp_pa
     assert r.exit_code == 2, r.output
     assert "another version of hvacsim (format 1" in r.output
     assert "Traceback" not in r.output
+
+
+# ------------------------------------------------- the data files of a resumed run
+CSV_STEPS = 4 * 12  # 12:00 to 24:00 local time at 15 min: the smoke run and its window
+TZ = "America/Los_Angeles"
+
+
+def _weather_csv(path, bump_c=0.0):
+    """A weather CSV for the smoke scenario's day; ``bump_c`` added to its 18:00 row."""
+    times = pd.date_range("2026-07-15 12:00", periods=CSV_STEPS, freq="15min", tz=TZ)
+    rows = [
+        f"{t.isoformat()},{30.0 - 0.1 * k + (bump_c if t.hour == 18 and t.minute == 0 else 0.0)},"
+        f"{max(0.0, 300.0 - 10.0 * k)}"
+        for k, t in enumerate(times)
+    ]
+    path.write_text("\n".join(["time,outdoor_temp_c,solar_w_m2", *rows]) + "\n")
+    return path
+
+
+@pytest.fixture
+def csv_run(scenarios_dir, tmp_path):
+    """A smoke run on a weather CSV, interrupted after 3 steps, and its reference.
+
+    Returns the folder, the CSV, its original bytes and the uninterrupted trace.
+    """
+    csv = _weather_csv(tmp_path / "weather.csv")
+    sc = load_scenario(scenarios_dir / "smoke.yaml", [f"weather={{csv: {csv}}}"])
+    ref = pd.read_csv(run_scenario(sc, tmp_path / "ref", plots=False).out_dir / "trace.csv")
+    out = tmp_path / "run"
+    run_scenario(sc, out, plots=False)  # then cut back to an interruption after 3 steps
+    (out / results.KPIS).unlink()
+    from hvacsim.simulate import ClosedLoop
+
+    loop = ClosedLoop(sc)
+    for _ in range(3):
+        loop.advance()
+    results.write_checkpoint(out, loop.checkpoint())
+    return out, csv, csv.read_bytes(), ref
+
+
+def _resume_cli(out):
+    from typer.testing import CliRunner
+
+    from hvacsim.cli import app
+
+    return CliRunner().invoke(app, ["run", "--resume", str(out), "-q", "--no-plots"])
+
+
+def test_resume_refuses_a_data_file_edited_since_the_run_started(csv_run):
+    out, csv, original, ref = csv_run
+    before = {f: (out / f).read_bytes() for f in (results.TRACE, results.CHECKPOINT)}
+    _weather_csv(csv, bump_c=5.0)  # one later row 5 K warmer
+    r = _resume_cli(out)
+    assert r.exit_code == 2, r.output
+    assert "Traceback" not in r.output and r.output.startswith("error: ")
+    assert f"{csv}, key 'weather.csv': changed since the run" in r.output, r.output
+    # the refusal touched nothing: the run can still be resumed with the file restored
+    assert {f: (out / f).read_bytes() for f in before} == before
+    csv.write_bytes(original)
+    r = _resume_cli(out)
+    assert r.exit_code == 0, r.output
+    _same_trace(pd.read_csv(out / "trace.csv"), ref)
+
+
+def test_resume_refuses_a_data_file_that_disappeared(csv_run):
+    out, csv, _, _ = csv_run
+    csv.unlink()
+    r = _resume_cli(out)
+    assert r.exit_code == 2, r.output
+    assert "Traceback" not in r.output
+    assert f"{csv}, key 'weather.csv': file not found" in r.output, r.output
+
+
+def test_the_inputs_record_holds_each_data_file_sha256(csv_run):
+    """inputs.json holds the SHA-256 of the file's bytes, by the scenario key."""
+    import hashlib
+    import json
+
+    out, _, original, _ = csv_run
+    record = json.loads((out / results.INPUTS).read_text())
+    assert record["sha256"] == {"weather.csv": hashlib.sha256(original).hexdigest()}
+
+
+def test_a_run_without_an_inputs_record_is_not_resumed(csv_run):
+    """A run started before hvacsim recorded its inputs gets a message, not a resume."""
+    out, _, _, _ = csv_run
+    (out / results.INPUTS).unlink()
+    r = _resume_cli(out)
+    assert r.exit_code == 2, r.output
+    assert "Traceback" not in r.output
+    assert f"{out / results.INPUTS}: missing" in r.output, r.output
