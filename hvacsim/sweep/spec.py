@@ -46,6 +46,7 @@ from pydantic import (
 )
 
 from hvacsim.errors import ScenarioError
+from hvacsim.io.results import file_sha256
 from hvacsim.scenario import (
     KeyedError,
     Scenario,
@@ -950,7 +951,7 @@ def scenario_hash(scenario: Scenario) -> str:
     data.pop("description", None)
     for key, path in data_files(scenario).items():
         try:
-            digest = "sha256:" + hashlib.sha256(Path(path).read_bytes()).hexdigest()
+            digest = "sha256:" + file_sha256(path)
         except OSError:
             digest = "unreadable:" + path
         assign(data, key, digest)
