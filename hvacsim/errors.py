@@ -51,6 +51,14 @@ class DataError(ScenarioError):
     """A time-series file that a scenario refers to is malformed."""
 
 
+class TraceError(HvacsimError, ValueError):
+    """A run's trace holds values that no KPI can be computed from (NaN or infinite).
+
+    Every input is refused unless finite, so such a trace comes from a numerical failure
+    of the plant or the controller; summing it would print numbers that mean nothing.
+    """
+
+
 class OutputExistsError(HvacsimError, FileExistsError):
     """The output folder already holds a run and overwriting was not asked for."""
 

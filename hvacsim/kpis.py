@@ -7,6 +7,53 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from hvacsim.errors import TraceError
+
+# the trace's columns that the KPIs sum or compare, and that must therefore be finite
+# (besides each zone's room temperature, flow and comfort violation)
+SUMMED = (
+    "fan_power_kw",
+    "chiller_power_kw",
+    "hvac_power_kw",
+    "load_kw",
+    "pv_kw",
+    "pv_curtailed_kw",
+    "battery_power_kw",
+    "grid_power_kw",
+    "price_per_kwh",
+    "cost",
+)
+
+
+def require_finite(trace: pd.DataFrame, columns: list[str] | tuple[str, ...]) -> None:
+    """Refuse a trace whose ``columns`` hold NaN, an empty cell or ±infinity.
+
+    Parameters
+    ----------
+    trace
+        The closed loop's trace.csv, one row per step.
+    columns
+        The columns to check.
+
+    Raises
+    ------
+    TraceError
+        Naming the first column at fault, the first step where it is not finite, that
+        step's time and the value.
+    """
+    for col in columns:
+        values = pd.to_numeric(trace[col], errors="coerce").to_numpy(float)
+        bad = ~np.isfinite(values)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            step = trace["step"].iloc[i] if "step" in trace else i
+            when = f" ({trace['time'].iloc[i]})" if "time" in trace else ""
+            raise TraceError(
+                f"the trace's column {col!r} is not finite from step {step}{when} on "
+                f"({int(bad.sum())} of {len(values)} steps; first {trace[col].iloc[i]!r}): "
+                "the simulation failed numerically, and no KPI is computed from it"
+            )
+
 
 def billing_periods(times: pd.DatetimeIndex, billing_period: str) -> np.ndarray:
     """Return the billing period of each time, the window of the demand charge.
@@ -63,7 +110,22 @@ def compute_kpis(trace: pd.DataFrame, dt_h: float, zone_names: list[str]) -> dic
         KPI name to value: energies [kWh], powers [kW], costs [currency], discomfort
         [K·h]; ``solve_time_s``, ``ipopt_time_s`` and ``iterations`` are dicts of
         statistics (total, median, p95, max).
+
+    Raises
+    ------
+    TraceError
+        If a column that the KPIs sum (powers, cost) or a zone's temperature, flow or
+        comfort violation holds NaN or ±infinity.
     """
+    require_finite(
+        trace,
+        [
+            *SUMMED,
+            *(f"temp_{z}_c" for z in zone_names),
+            *(f"flow_{z}_kg_s" for z in zone_names),
+            *(f"comfort_violation_{z}_k" for z in zone_names),
+        ],
+    )
     occ = trace["occupied"].astype(bool).to_numpy()
     viol = np.zeros(len(trace))  # [K], summed over zones
     for z in zone_names:
@@ -143,7 +205,10 @@ def bill_kpis(
     ValueError
         If there is a demand charge and the step is not a whole number of demand
         intervals.
+    TraceError
+        If ``cost`` or ``grid_power_kw`` holds NaN or ±infinity.
     """
+    require_finite(trace, ["cost", "grid_power_kw"])
     energy = float(trace["cost"].sum())
     periods: list[dict[str, Any]] = []  # kpis.json's billing_periods
     if demand_charge_per_kw > 0:

@@ -39,16 +39,15 @@ from hvacsim.components.battery import PaperBattery, SplitBattery
 from hvacsim.components.pv import PaperPV, PVWattsPV
 from hvacsim.datafile import DATA_FILE, DataFile
 from hvacsim.errors import KeyedError, ScenarioError
+from hvacsim.fields import FiniteFloat, Fraction, NonNegFloat, PosFloat
+from hvacsim.physics import rc_network
 
 log = logging.getLogger(__name__)
 
 OUTDOOR = "outdoor"
 DISTURBANCES = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
 
-PosFloat = Annotated[float, Field(gt=0)]
-NonNegFloat = Annotated[float, Field(ge=0)]
-Fraction = Annotated[float, Field(ge=0, le=1)]
-IpoptOptions = dict[str, float | int | str]  # Ipopt's options by name
+IpoptOptions = dict[str, FiniteFloat | int | str]  # Ipopt's options by name
 
 
 _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
@@ -220,13 +219,13 @@ class NodeConfig(_Model):
     internal_gain_fraction: Fraction = Field(
         default=0.0, description="f_i: share of internal gains [-]"
     )
-    initial_temp_c: float | None = Field(default=None, description="initial temperature [°C]")
+    initial_temp_c: FiniteFloat | None = Field(default=None, description="initial temperature [°C]")
 
 
 class ZoneConfig(_Model):
     """A room that receives supply air (a zone), and its air handler."""
 
-    supply_air_temp_c: float = Field(description="supply air temperature T_s [°C]")
+    supply_air_temp_c: FiniteFloat = Field(description="supply air temperature T_s [°C]")
     flow_min_kg_s: NonNegFloat = Field(default=0.0, description="u_min [kg/s]")
     flow_max_kg_s: PosFloat = Field(description="u_max [kg/s]")
     fan_rated_power_w: NonNegFloat = Field(description="fan power at rated flow [W]")
@@ -254,7 +253,7 @@ class BuildingConfig(_Model):
         default=0.0, description="d_p, share of return air in the mix [-]"
     )
     hvac_power_max_kw: PosFloat = Field(description="P_H,max [kW]")
-    initial_temp_c: float = Field(description="initial temperature of every node [°C]")
+    initial_temp_c: FiniteFloat = Field(description="initial temperature of every node [°C]")
     nodes: dict[str, NodeConfig] = Field(description="thermal nodes (walls, floor, rooms, …)")
     resistances_k_per_w: list[list[Any]] = Field(
         description="[node, node-or-'outdoor', R] thermal resistances [K/W]"
@@ -400,8 +399,10 @@ class OccupancyConfig(_Model):
         description="CSV with columns time, occupied: the occupied fraction of each sample "
         "(0/1 or in between; mean over the step) instead of daily intervals",
     )
-    comfort_occupied_c: list[float] = Field(default=[21.0, 25.0], description="[T_min, T_max] [°C]")
-    comfort_unoccupied_c: list[float] | None = Field(
+    comfort_occupied_c: list[FiniteFloat] = Field(
+        default=[21.0, 25.0], description="[T_min, T_max] [°C]"
+    )
+    comfort_unoccupied_c: list[FiniteFloat] | None = Field(
         default=None, description="band or null: no limit"
     )
     internal_gain_w: dict[Literal["occupied", "unoccupied"], NonNegFloat] | None = Field(
@@ -653,9 +654,6 @@ class SolverConfig(_Model):
     )
 
 
-FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
-
-
 class ThermostatConfig(_Model):
     """The rule-based baseline (``controller.kind: thermostat``; docs/controllers.md).
 
@@ -687,7 +685,7 @@ class LinearisationConfig(_Model):
     Every null is resolved when the controller is built (docs/controllers.md).
     """
 
-    flow_kg_s: Annotated[float, Field(ge=0, allow_inf_nan=False)] | None = Field(
+    flow_kg_s: NonNegFloat | None = Field(
         default=None,
         description="u0, supply-air flow of every zone [kg/s]; null: the middle of each "
         "zone's [flow_min_kg_s, flow_max_kg_s]",
@@ -763,7 +761,7 @@ class ControllerConfig(_Model):
     warm_start: bool = Field(
         default=True, description="start each solve from the shifted last plan"
     )
-    prune_below: float = Field(
+    prune_below: FiniteFloat = Field(
         default=1e-12,
         ge=0.0,
         le=1e-3,
@@ -852,6 +850,28 @@ class Scenario(_Model):
                         f"controller.kind 'thermostat' reads daily schedules; {key} is not "
                         "supported by it (use nl-empc or linear-mpc)",
                     )
+        return self
+
+    @model_validator(mode="after")
+    def _discretisable(self) -> Scenario:
+        """Refuse an RC network whose discretisation over the step is not finite or exact.
+
+        A node of a heat capacity or resistances far from physical ones (1e-300) makes
+        the matrix exponential overflow or lose its invariant to rounding.
+        """
+        b = self.building
+        network = rc_network.continuous_model(
+            capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in b.nodes.items()},
+            resistances_k_per_w=[tuple(r) for r in b.resistances_k_per_w],
+            solar_aperture_m2={k: n.solar_aperture_m2 for k, n in b.nodes.items()},
+            internal_gain_fraction={k: n.internal_gain_fraction for k, n in b.nodes.items()},
+            zones=list(b.zones),
+            cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
+        )
+        try:
+            rc_network.discretise(network, self.time.dt_s)
+        except rc_network.DiscretisationError as exc:
+            raise KeyedError(("building", "nodes", exc.node), str(exc)) from None
         return self
 
     @model_validator(mode="after")
@@ -991,6 +1011,26 @@ def _tagged_members(annotation: Any) -> dict[str, type[BaseModel]]:
     return out
 
 
+def _plain_members(annotation: Any) -> dict[str, Any]:
+    """Return the members of a plain union (``FiniteFloat | int | str``) by type name.
+
+    These are the names that pydantic puts in an error's location for the member it
+    tried; any other annotation gives {}.
+    """
+    while get_origin(annotation) is Annotated:
+        annotation = get_args(annotation)[0]
+    if get_origin(annotation) not in (Union, UnionType):
+        return {}
+    out: dict[str, Any] = {}
+    for arg in get_args(annotation):
+        base = arg
+        while get_origin(base) is Annotated:
+            base = get_args(base)[0]
+        if isinstance(base, type) and not issubclass(base, BaseModel):
+            out[base.__name__] = arg
+    return out
+
+
 def _walk(loc: tuple, model: type[BaseModel] | None = None) -> tuple[tuple, Any]:
     """Follow ``loc`` (pydantic's error location) through ``model``.
 
@@ -1004,6 +1044,10 @@ def _walk(loc: tuple, model: type[BaseModel] | None = None) -> tuple[tuple, Any]
         tagged = _tagged_members(ann)
         if part in tagged:  # pydantic names the union member it validated against
             ann = tagged[part]
+            continue
+        members = _plain_members(ann)
+        if part in members:  # the member of a plain union (``float | int | str``)
+            ann = members[part]
             continue
         key.append(part)
         ann = _unwrap(ann)
@@ -1111,7 +1155,12 @@ def validation_error(
         The first problem (its file, key and line), then up to five more, one ``also:``
         line each.
     """
-    errors = [_format_error(e, file, lines, model) for e in exc.errors()]
+    errors: list[ScenarioError] = []
+    for e in exc.errors():
+        err = _format_error(e, file, lines, model)
+        # a union's members each report their own error on one key: the first says it
+        if not any(other.key == err.key for other in errors):
+            errors.append(err)
     first = errors[0]
     if len(errors) > 1:
         more = "\n".join(f"  also: {e}" for e in errors[1:6])

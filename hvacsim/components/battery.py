@@ -27,11 +27,9 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from hvacsim.errors import KeyedError
+from hvacsim.fields import Efficiency, FiniteFloat, Fraction, NonNegFloat, PosFloat
 
 __all__ = ["BATTERY_MODELS", "Battery", "PaperBattery", "SplitBattery", "split_net_power"]
-
-Fraction = Annotated[float, Field(ge=0, le=1)]
-Efficiency = Annotated[float, Field(gt=0, le=1)]
 
 
 def split_net_power(power_kw: float) -> tuple[float, float]:
@@ -45,13 +43,13 @@ class Battery(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
     model: str
-    capacity_kwh: Annotated[float, Field(gt=0)] = Field(description="Q_bat [kWh]")
+    capacity_kwh: PosFloat = Field(description="Q_bat [kWh]")
     soc_initial: Fraction = Field(description="SOC at the start [-]")
     soc_min: Fraction = Field(0.0, description="E- [-]")
     soc_max: Fraction = Field(1.0, description="E+ [-]")
-    charge_max_kw: Annotated[float, Field(ge=0)] = Field(description="c_r [kW]")
-    discharge_max_kw: Annotated[float, Field(ge=0)] = Field(description="d_r [kW]")
-    decay_per_step: Annotated[float, Field(ge=0, lt=1)] = Field(
+    charge_max_kw: NonNegFloat = Field(description="c_r [kW]")
+    discharge_max_kw: NonNegFloat = Field(description="d_r [kW]")
+    decay_per_step: Annotated[FiniteFloat, Field(ge=0, lt=1)] = Field(
         0.0, description="nu, self-discharge per step [-]"
     )
 

@@ -26,6 +26,7 @@ from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from hvacsim.datafile import DataFile
 from hvacsim.errors import KeyedError
+from hvacsim.fields import FiniteFloat, Fraction, NonNegFloat
 
 __all__ = [
     "PV_MODELS",
@@ -41,8 +42,6 @@ __all__ = [
 
 STC_IRRADIANCE_W_M2 = 1000.0
 
-NonNegFloat = Annotated[float, Field(ge=0)]
-Fraction = Annotated[float, Field(ge=0, le=1)]
 Mounting = Literal[
     "open_rack_glass_glass",
     "close_mount_glass_glass",
@@ -77,13 +76,13 @@ class LocationConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True, strict=True)
 
-    latitude: Annotated[float, Field(ge=-90, le=90)] = Field(
+    latitude: Annotated[FiniteFloat, Field(ge=-90, le=90)] = Field(
         description="latitude, north positive [degrees]"
     )
-    longitude: Annotated[float, Field(ge=-180, le=180)] = Field(
+    longitude: Annotated[FiniteFloat, Field(ge=-180, le=180)] = Field(
         description="longitude, east positive [degrees]"
     )
-    altitude_m: Annotated[float, Field(ge=-500, le=9000)] = Field(
+    altitude_m: Annotated[FiniteFloat, Field(ge=-500, le=9000)] = Field(
         default=0.0, description="altitude above sea level [m]"
     )
 
@@ -244,27 +243,27 @@ class PVWattsPV(PV):
         "plane, cell temperature, PVWatts DC, losses and inverter (paper: P_pv = GHI/1000 "
         "W/m2 · rated_kw)",
     )
-    tilt_deg: Annotated[float, Field(ge=0, le=90)] = Field(
+    tilt_deg: Annotated[FiniteFloat, Field(ge=0, le=90)] = Field(
         description="array tilt from horizontal [degrees]"
     )
-    azimuth_deg: Annotated[float, Field(ge=0, lt=360)] = Field(
+    azimuth_deg: Annotated[FiniteFloat, Field(ge=0, lt=360)] = Field(
         description="array azimuth, clockwise from north (180 = south) [degrees]",
     )
     location: LocationConfig | None = Field(
         default=None, description="site of the array; null: the EPW file's LOCATION"
     )
-    losses_percent: Annotated[float, Field(ge=0, lt=100)] = Field(
+    losses_percent: Annotated[FiniteFloat, Field(ge=0, lt=100)] = Field(
         default=14.08,
         description="DC system losses (soiling, wiring, mismatch, …; pvlib's "
         "pvwatts_losses() default is 14.08) [%]",
     )
-    temp_coefficient_per_k: Annotated[float, Field(ge=-0.02, le=0)] = Field(
+    temp_coefficient_per_k: Annotated[FiniteFloat, Field(ge=-0.02, le=0)] = Field(
         default=-0.0037, description="gamma_pdc, relative DC power change per K [1/K]"
     )
-    dc_ac_ratio: Annotated[float, Field(gt=0, le=3)] = Field(
+    dc_ac_ratio: Annotated[FiniteFloat, Field(gt=0, le=3)] = Field(
         default=1.2, description="DC nameplate over inverter AC rating [-]"
     )
-    inverter_efficiency: Annotated[float, Field(gt=0, le=1)] = Field(
+    inverter_efficiency: Annotated[FiniteFloat, Field(gt=0, le=1)] = Field(
         default=0.96, description="nominal inverter efficiency [-]"
     )
     albedo: Fraction = Field(default=0.2, description="ground reflectance [-]")

@@ -215,9 +215,11 @@ def read_epw_file(
         ("latitude", "longitude", "time zone", "elevation"), loc[6:10], strict=True
     ):
         try:
-            float(value)
+            number = float(value)
         except ValueError:
             raise fail(f"LOCATION {name} {value!r} is not a number") from None
+        if not math.isfinite(number):
+            raise fail(f"LOCATION {name} {value!r} is not a finite number")
     if len(lines) <= HEADER_LINES:
         raise fail(f"expected {HEADER_LINES} header lines and hourly records; found no records")
     if not lines[HEADER_LINES - 1].startswith("DATA PERIODS"):
@@ -353,7 +355,16 @@ def read_epw_steps(
         else:  # the hours that overlap a step
             used = (ts + HOUR.value > need_lo) & (ts < need_hi)
         values = pd.to_numeric(data[col], errors="coerce").to_numpy(float)
-        bad = used & (~np.isfinite(values) | (values >= MISSING[col]))
+        infinite = ~np.isfinite(values)  # NaN, inf, 1e400 or text: in no record of the file
+        if infinite.any():
+            i = int(np.flatnonzero(infinite)[0])
+            r = data.iloc[i]
+            raise fail(
+                f"line {i + HEADER_LINES + 1} ({int(r['year'])}-{int(r['month']):02d}-"
+                f"{int(r['day']):02d} hour {int(r['hour'])}): {col} is not a finite number "
+                f"({str(data[col].iloc[i])[:40]!r})"
+            )
+        bad = used & (values >= MISSING[col])
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise fail(

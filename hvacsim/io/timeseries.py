@@ -2,10 +2,10 @@
 
 A file has a ``time`` column of time-zone-aware ISO timestamps (e.g.
 ``2026-07-15T00:00-07:00``) and one column per quantity, named as in trace.csv.
-Rules: the samples must be sorted, unique, evenly spaced, without NaN, with a
-spacing that divides the step. Powers, irradiance and prices are averaged over
-each step [t, t + τ); temperatures are taken at the step's start (linear
-interpolation between samples).
+Rules: the samples must be sorted, unique, evenly spaced, every value a finite number
+(no empty cell, NaN or infinity), with a spacing that divides the step. Powers,
+irradiance and prices are averaged over each step [t, t + τ); temperatures are taken at
+the step's start (linear interpolation between samples).
 """
 
 from __future__ import annotations
@@ -80,10 +80,15 @@ def read_csv_series(
     except (ValueError, TypeError) as exc:
         raise fail(f"unparsable time ({exc})") from None
     values = df[columns].apply(pd.to_numeric, errors="coerce")
-    bad = values.isna().any(axis=1).to_numpy()
-    if bad.any():
-        row = int(np.flatnonzero(bad)[0])
-        raise fail(f"row {row + 2}: missing or non-numeric value in {columns}")
+    finite = np.isfinite(values.to_numpy(float))
+    if not finite.all():
+        row = int(np.flatnonzero(~finite.all(axis=1))[0])
+        col = columns[int(np.flatnonzero(~finite[row])[0])]
+        cell, where = df[col].iloc[row], f"row {row + 2} (time {times.iloc[row]}), column {col!r}"
+        if np.isnan(values[col].iloc[row]):
+            shown = "(empty or NaN)" if isinstance(cell, float) else repr(str(cell)[:60])
+            raise fail(f"{where}: missing or non-numeric value {shown}")
+        raise fail(f"{where}: {str(cell)[:60]} is not a finite number")
     if t.has_duplicates:
         raise fail(f"duplicate timestamp {t[t.duplicated()][0].isoformat()}")
     if not t.is_monotonic_increasing:

@@ -18,6 +18,30 @@ from scipy.linalg import expm
 
 OUTDOOR = "outdoor"
 
+# The largest error of the uniform-temperature invariant (every row of [A, E_out] sums to
+# 1: with every node and the outdoor air at T, the nodes stay at T) that a discretisation
+# may have [-]; the shipped networks reach 2e-16. In the paper's building a room node
+# whose time constant C/ΣG is some 1e11 times shorter than the step exceeds it (the matrix
+# exponential loses the invariant to rounding), and from about 1e20 times shorter the
+# matrix exponential overflows.
+UNIFORM_TEMPERATURE_TOLERANCE = 1e-6
+
+
+class DiscretisationError(ValueError):
+    """The zero-order hold of an RC network is not finite or has lost its invariant.
+
+    Parameters
+    ----------
+    node
+        The node at fault: of the nodes whose rows are wrong, the fastest one.
+    message
+        What is wrong, and what to do about it.
+    """
+
+    def __init__(self, node: str, message: str) -> None:
+        self.node = node
+        super().__init__(message)
+
 
 @dataclass(frozen=True)
 class ContinuousModel:
@@ -138,7 +162,9 @@ def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
     aug = np.zeros((n + k, n + k))
     aug[:n, :n] = model.a
     aug[:n, n:] = inputs
-    phi = expm(aug * dt_s)
+    with np.errstate(over="ignore", invalid="ignore"):  # checked below, by node
+        phi = expm(aug * dt_s)
+    _check_discretisation(model, dt_s, phi[:n])
     m = model.b.shape[1]
     return DiscreteModel(
         model.node_names,
@@ -148,6 +174,57 @@ def discretise(model: ContinuousModel, dt_s: float) -> DiscreteModel:
         phi[:n, n : n + m],
         phi[:n, n + m :],
         model.c.copy(),
+    )
+
+
+def _check_discretisation(model: ContinuousModel, dt_s: float, rows: np.ndarray) -> None:
+    """Refuse a discretisation ``rows`` = [A, B, E] that is not finite or not accurate.
+
+    Every entry must be finite, and each row of [A, E_out] must be nonnegative weights
+    that sum to 1 (within :data:`UNIFORM_TEMPERATURE_TOLERANCE`), as the exact ZOH of an
+    RC network's are: the next temperature of a node is a weighted mean of the nodes'
+    and the outdoor air's temperatures, plus what the inputs add.
+
+    Raises
+    ------
+    DiscretisationError
+        Naming the fastest of the nodes whose rows fail, with its time constant.
+    """
+    n = model.a.shape[0]
+    m = model.b.shape[1]
+    a, e_out = rows[:, :n], rows[:, n + m]
+    finite = np.isfinite(rows).all(axis=1)
+    with np.errstate(invalid="ignore"):
+        drift = np.abs(a.sum(axis=1) + e_out - 1.0)
+        negative = (np.minimum(a, 0.0).min(axis=1) < -UNIFORM_TEMPERATURE_TOLERANCE) | (
+            e_out < -UNIFORM_TEMPERATURE_TOLERANCE
+        )
+    bad = ~finite | ~(drift <= UNIFORM_TEMPERATURE_TOLERANCE) | negative
+    if not bad.any():
+        return
+    with np.errstate(divide="ignore", over="ignore", invalid="ignore"):
+        tau_s = -1.0 / np.diag(model.a)  # C_i / ΣG_i, the node's own time constant [s]
+    candidates = np.flatnonzero(bad)
+    worst = int(candidates[np.argmin(np.nan_to_num(tau_s[candidates], nan=0.0))])
+    name = model.node_names[worst]
+    if not finite[worst]:
+        what = "is not finite (the matrix exponential overflowed)"
+    else:
+        total = a[worst].sum() + e_out[worst]
+        what = (
+            "has lost to rounding the invariance of a uniform temperature (its row of "
+            f"[A, E_out] sums to {total:.9g}, not 1)"
+        )
+    tau = tau_s[worst]
+    fast = dt_s / tau > 1e6
+    shorter = f", {dt_s / tau:.2g} times shorter than the step" if fast else ""
+    hint = " (a node that fast follows its neighbours within the step: merge it into one)"
+    raise DiscretisationError(
+        name,
+        f"node {name!r}: the discretised RC network over a step of {dt_s:g} s {what}; the "
+        f"node's time constant C/ΣG is {tau:.3g} s{shorter}. Its heat capacity, its "
+        f"resistances or the heat capacity of air are far from physical values"
+        f"{hint if fast else ''}",
     )
 
 

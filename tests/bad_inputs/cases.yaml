@@ -279,3 +279,45 @@
 - file: demand-charge-with-5-minute-steps.yaml
   fragment: 'must divide time.step (5min)'
   key: 'tariff.demand_interval'
+- file: initial-temp-nan.yaml
+  fragment: 'Input should be a finite number'
+  key: 'building.initial_temp_c'
+- file: cp-air-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'building.cp_air_j_per_kg_k'
+- file: solar-aperture-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'building.nodes.room.solar_aperture_m2'
+- file: flow-max-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'building.zones.room.flow_max_kg_s'
+- file: internal-gain-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'occupancy.internal_gain_w.occupied'
+- file: loads-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'loads.inflexible_kw.occupied'
+- file: pv-rated-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'pv.rated_kw'
+- file: forecast-std-inf.yaml
+  fragment: 'Input should be a finite number'
+  key: 'forecast_error.std.outdoor_temp_c'
+- file: battery-capacity-nan.yaml
+  fragment: 'Input should be a finite number'
+  key: 'battery.capacity_kwh'
+- file: capacitance-tiny.yaml
+  fragment: 'times shorter than the step'
+  key: 'building.nodes.room'
+- file: capacitance-tiny-finite-but-wrong.yaml
+  fragment: 'lost to rounding the invariance of a uniform temperature'
+  key: 'building.nodes.room'
+- file: resistance-tiny.yaml
+  fragment: 'times shorter than the step'
+  key: 'building.nodes.wall_n'
+- file: csv-inf.yaml
+  fragment: "column 'outdoor_temp_c': inf is not a finite number"
+  key: 'weather.csv'
+- file: loads-csv-1e400.yaml
+  fragment: "row 11 (time 2026-07-15T16:15:00-07:00), column 'load_kw': inf is not a finite number"
+  key: 'loads.csv'
