@@ -2,6 +2,17 @@
 
 from __future__ import annotations
 
+# the longest text of a ScenarioError [characters]: an input quoted in a message (a value
+# pages long, a key path through a huge document) is cut there
+MESSAGE_MAX_CHARS = 2000
+
+
+def _bounded(text: str) -> str:
+    """Return ``text`` cut to :data:`MESSAGE_MAX_CHARS` characters, saying how much was cut."""
+    if len(text) <= MESSAGE_MAX_CHARS:
+        return text
+    return f"{text[:MESSAGE_MAX_CHARS]} … ({len(text) - MESSAGE_MAX_CHARS} characters left out)"
+
 
 class HvacsimError(Exception):
     """Base class of the errors that the command line reports without a traceback."""
@@ -20,6 +31,8 @@ class ScenarioError(HvacsimError, ValueError):
         Dotted key path inside the scenario, if known (e.g. ``battery.soc_min``).
     line
         1-based line of the key in ``file``, where the loader knows it.
+
+    Its text is at most :data:`MESSAGE_MAX_CHARS` characters long.
     """
 
     def __init__(
@@ -30,7 +43,7 @@ class ScenarioError(HvacsimError, ValueError):
         key: str | None = None,
         line: int | None = None,
     ) -> None:
-        self.message = message
+        self.message = _bounded(message)
         self.file = file
         self.key = key
         self.line = line
@@ -44,7 +57,7 @@ class ScenarioError(HvacsimError, ValueError):
         if self.key:
             where.append(f"key '{self.key}'")
         prefix = ", ".join(where)
-        return f"{prefix}: {self.message}" if prefix else self.message
+        return _bounded(f"{prefix}: {self.message}" if prefix else self.message)
 
 
 class DataError(ScenarioError):

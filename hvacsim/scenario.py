@@ -53,30 +53,247 @@ IpoptOptions = dict[str, FiniteFloat | int | str]  # Ipopt's options by name
 _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic container types
 
 
-class YamlLoader(yaml.SafeLoader):
-    """SafeLoader that also reads YAML 1.2 floats such as 5.0e6 or 1e-3 as numbers.
+_INT_TAG = "tag:yaml.org,2002:int"
+_FLOAT_TAG = "tag:yaml.org,2002:float"
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+_NUMBER_START = "-+0123456789."
 
-    YAML 1.1, and so PyYAML, would read them as strings.
+# The YAML 1.2 core schema's numbers (yaml.org/spec/1.2.2, 10.3.2), digits grouped by '_'
+# allowed as before: decimal integers, also with leading zeros (023 is 23, not YAML 1.1's
+# octal 19), 0o octal and 0x hexadecimal; floats with a point or an exponent (5.0e6,
+# 1e-3, .5), .inf and .nan. YAML 1.1's base-60 numbers (1:30 = 90) and 0b binary are text.
+YAML12_INT = re.compile(r"^(?:[-+]?[0-9][0-9_]*|0o[0-7_]+|0x[0-9a-fA-F_]+)$")
+YAML12_FLOAT = re.compile(
+    r"""^(?:[-+]?(?:[0-9][0-9_]*\.[0-9_]*|\.[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)?
+    |[-+]?[0-9][0-9_]*[eE][-+]?[0-9]+
+    |[-+]?\.(?:inf|Inf|INF)
+    |\.(?:nan|NaN|NAN))$""",
+    re.X,
+)
+_YAML12_NUMBERS = ((_INT_TAG, YAML12_INT), (_FLOAT_TAG, YAML12_FLOAT))
+
+# An alias bomb's bound: a document may expand (every alias replaced by the node it names)
+# to at most this many times the nodes written in it (an alias counting one) ...
+ALIAS_EXPANSION_FACTOR = 10
+# ... or to this many nodes, whichever is more
+ALIAS_EXPANSION_FLOOR = 10_000
+
+# the longest repr of an input that an error message quotes [characters]
+FOUND_MAX_CHARS = 200
+
+
+class YamlLoader(yaml.SafeLoader):
+    """SafeLoader that reads numbers as YAML 1.2 does; see :func:`yaml_load`.
+
+    Integers with leading zeros are decimal (``023`` is 23), ``0o17`` is octal, floats
+    such as 5.0e6 or 1e-3 are numbers (YAML 1.1, and so PyYAML, reads those as text and
+    023 as octal 19); YAML 1.1's base-60 ``1:30`` and binary ``0b101`` are text. Booleans
+    stay YAML 1.1's (``yes``/``no`` are booleans: Ipopt's options rely on it).
     """
 
 
-YamlLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(
-        r"""^(?:[-+]?(?:[0-9][0-9_]*)\.[0-9_]*(?:[eE][-+]?[0-9]+)?
-        |[-+]?(?:[0-9][0-9_]*)(?:[eE][-+]?[0-9]+)
-        |\.[0-9_]+(?:[eE][-+]?[0-9]+)?
-        |[-+]?\.(?:inf|Inf|INF)
-        |\.(?:nan|NaN|NAN))$""",
-        re.X,
-    ),
-    list("-+0123456789."),
+def _number_resolvers(base: dict[str, list], *, keep_yaml11: bool) -> dict[str, list]:
+    """Return implicit resolvers with YAML 1.2's numbers added (YAML 1.1's kept or not)."""
+    out = {
+        ch: [(tag, rx) for tag, rx in rs if keep_yaml11 or tag not in (_INT_TAG, _FLOAT_TAG)]
+        for ch, rs in base.items()
+    }
+    for tag, rx in _YAML12_NUMBERS:
+        for ch in _NUMBER_START:
+            out.setdefault(ch, []).append((tag, rx))
+    return out
+
+
+YamlLoader.yaml_implicit_resolvers = _number_resolvers(
+    yaml.SafeLoader.yaml_implicit_resolvers, keep_yaml11=False
 )
 
 
+def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
+    """Return the integer of a YAML 1.2 integer scalar (decimal even with leading zeros)."""
+    text = loader.construct_scalar(node)
+    digits = text.replace("_", "")
+    sign, body = (-1, digits[1:]) if digits[:1] == "-" else (1, digits.removeprefix("+"))
+    try:
+        if body[:2] == "0o":
+            return sign * int(body[2:], 8)
+        if body[:2] == "0x":
+            return sign * int(body[2:], 16)
+        return sign * int(body, 10)
+    except ValueError:
+        raise yaml.constructor.ConstructorError(
+            None, None, f"expected an integer, found {_short(text)}", node.start_mark
+        ) from None
+
+
+YamlLoader.add_constructor(_INT_TAG, _construct_int)
+
+
+class YamlDumper(yaml.SafeDumper):
+    """SafeDumper that quotes any text that :class:`YamlLoader` or YAML 1.1 reads otherwise.
+
+    So that a dumped scenario (scenario.resolved.yaml) reads back as it was: the text
+    ``09`` or ``0o17``, plain in YAML 1.1, would be a number to YAML 1.2.
+    """
+
+
+YamlDumper.yaml_implicit_resolvers = _number_resolvers(
+    yaml.SafeDumper.yaml_implicit_resolvers, keep_yaml11=True
+)
+
+
+def _short(value: Any) -> str:
+    """Return the repr of ``value``, cut to :data:`FOUND_MAX_CHARS` characters."""
+    text = repr(value)
+    if len(text) <= FOUND_MAX_CHARS:
+        return text
+    return f"{text[:FOUND_MAX_CHARS]}… ({len(text)} characters)"
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    """Return the nodes a mapping (keys and values) or a sequence holds; [] for a scalar."""
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    return []
+
+
+def _check_aliases(root: yaml.Node) -> None:
+    """Refuse an alias that names a node holding it, or aliases that expand too far.
+
+    The expanded document (each alias replaced by the node it names) may have at most
+    :data:`ALIAS_EXPANSION_FACTOR` times the nodes written (or
+    :data:`ALIAS_EXPANSION_FLOOR`); the sizes are counted on the composed nodes, which
+    share an anchor's node among its aliases, so nothing is expanded to count it.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the line of the anchor at fault.
+    """
+    written, seen, todo = 1, {id(root)}, [root]
+    while todo:
+        for child in _children(todo.pop()):
+            written += 1
+            if id(child) not in seen:
+                seen.add(id(child))
+                todo.append(child)
+    limit = max(ALIAS_EXPANSION_FACTOR * written, ALIAS_EXPANSION_FLOOR)
+    size: dict[int, int] = {}
+    open_: set[int] = set()  # the nodes being counted: the path from the root
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, counted = stack.pop()
+        key = id(node)
+        if counted:
+            open_.discard(key)
+            size[key] = 1 + sum(size[id(c)] for c in _children(node))
+            if size[key] > limit:
+                raise ScenarioError(
+                    f"aliases expand the document to more than {limit} nodes (it has "
+                    f"{written} as written; at most {ALIAS_EXPANSION_FACTOR} times that, or "
+                    f"{ALIAS_EXPANSION_FLOOR}, are read): the anchor of line "
+                    f"{node.start_mark.line + 1} expands to {size[key]} with its aliases",
+                    line=node.start_mark.line + 1,
+                )
+            continue
+        if key in size:
+            continue
+        if key in open_:
+            raise ScenarioError(
+                f"an alias refers to itself: the anchor of line {node.start_mark.line + 1} "
+                "holds an alias of it",
+                line=node.start_mark.line + 1,
+            )
+        open_.add(key)
+        stack.append((node, True))
+        stack.extend((c, False) for c in _children(node) if id(c) not in size)
+
+
+def _check_duplicate_keys(loader: YamlLoader, root: yaml.Node) -> None:
+    """Refuse a mapping that holds a key twice (YAML would keep the last one silently).
+
+    Keys are compared as the values they are read as (``"a"`` and ``a`` are one key);
+    a merge key's mappings (``<<: *base``) may be overridden.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the key path, the key's two lines, and the second one as its line.
+    """
+    seen: set[int] = set()
+    todo: list[tuple[yaml.Node, tuple]] = [(root, ())]
+    while todo:
+        node, path = todo.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.SequenceNode):
+            todo.extend((v, (*path, i)) for i, v in enumerate(node.value))
+        if not isinstance(node, yaml.MappingNode):
+            continue
+        first: dict[Any, yaml.Mark] = {}
+        for k, v in node.value:
+            if k.tag == _MERGE_TAG or not isinstance(k, yaml.ScalarNode):
+                todo.append((v, path))
+                continue
+            name = loader.construct_object(k)
+            try:
+                again = name in first
+            except TypeError:  # an unhashable key: the constructor refuses it
+                continue
+            if again:
+                a, b = first[name], k.start_mark
+                at_a, at_b = f"line {a.line + 1}", f"line {b.line + 1}"
+                if a.line == b.line:
+                    at_a, at_b = f"{at_a} column {a.column + 1}", f"column {b.column + 1}"
+                raise ScenarioError(
+                    f"duplicate key {_short(name)}: first at {at_a}, again at {at_b} (YAML "
+                    "would keep only the last one)",
+                    key=".".join(str(p) for p in (*path, name)),
+                    line=b.line + 1,
+                )
+            first[name] = k.start_mark
+            todo.append((v, (*path, name)))
+
+
 def yaml_load(text: str) -> Any:
-    """Parse YAML text with :class:`YamlLoader`."""
-    return yaml.load(text, Loader=YamlLoader)  # noqa: S506 - a SafeLoader subclass
+    """Parse YAML text with :class:`YamlLoader`, refusing what would read as a lie.
+
+    Numbers are read as YAML 1.2 reads them (:class:`YamlLoader`). Before anything is
+    constructed, a mapping that holds a key twice is refused, and so are aliases that
+    refer to themselves or expand the document to more than ten times its written nodes
+    (an alias bomb).
+
+    Parameters
+    ----------
+    text
+        The YAML document.
+
+    Returns
+    -------
+    Any
+        The document's data; None for an empty document.
+
+    Raises
+    ------
+    yaml.YAMLError
+        If the text is no YAML.
+    ScenarioError
+        For a duplicate key (naming its key path and both lines) or an alias bomb; the
+        error names no file.
+    """
+    loader = YamlLoader(text)
+    try:
+        root = loader.get_single_node()
+        if root is None:
+            return None
+        _check_aliases(root)
+        _check_duplicate_keys(loader, root)
+        return loader.construct_document(root)
+    finally:
+        loader.dispose()
 
 
 class _Model(BaseModel):
@@ -89,9 +306,9 @@ def parse_clock(text: str) -> int:
         hh, mm = text.split(":")
         h, m = int(hh), int(mm)
     except (AttributeError, ValueError):
-        raise ValueError(f"expected a time of day 'HH:MM', found {text!r}") from None
+        raise ValueError(f"expected a time of day 'HH:MM', found {_short(text)}") from None
     if not (0 <= h <= 24 and 0 <= m < 60) or (h == 24 and m != 0):
-        raise ValueError(f"expected a time of day between 00:00 and 24:00, found {text!r}")
+        raise ValueError(f"expected a time of day between 00:00 and 24:00, found {_short(text)}")
     return 60 * h + m
 
 
@@ -109,14 +326,16 @@ def parse_duration(text: str) -> pd.Timedelta:
     """
     if not isinstance(text, str) or not _DURATION.match(text):
         raise ValueError(
-            f"expected a duration with a unit, such as '15min' or '24h', found {text!r}"
+            f"expected a duration with a unit, such as '15min' or '24h', found {_short(text)}"
         )
     try:
         td = pd.Timedelta(_DAYS.sub("D", text.strip()))
     except (ValueError, TypeError):
-        raise ValueError(f"expected a duration such as '15min' or '24h', found {text!r}") from None
+        raise ValueError(
+            f"expected a duration such as '15min' or '24h', found {_short(text)}"
+        ) from None
     if pd.isna(td) or td <= pd.Timedelta(0):
-        raise ValueError(f"expected a positive duration, found {text!r}")
+        raise ValueError(f"expected a positive duration, found {_short(text)}")
     return td
 
 
@@ -143,7 +362,7 @@ class TimeConfig(_Model):
             zoneinfo.ZoneInfo(v)
         except (zoneinfo.ZoneInfoNotFoundError, ValueError):
             raise ValueError(
-                f"expected an IANA time zone such as 'Europe/Paris', found {v!r}"
+                f"expected an IANA time zone such as 'Europe/Paris', found {_short(v)}"
             ) from None
         return v
 
@@ -159,11 +378,13 @@ class TimeConfig(_Model):
         try:
             ts = pd.Timestamp(v)
         except (ValueError, TypeError):
-            raise ValueError(f"expected a local time 'YYYY-MM-DD HH:MM', found {v!r}") from None
+            raise ValueError(
+                f"expected a local time 'YYYY-MM-DD HH:MM', found {_short(v)}"
+            ) from None
         if ts.tzinfo is not None:
             raise ValueError(
                 f"expected a local wall-clock time without offset (the zone is time.timezone), "
-                f"found {v!r}"
+                f"found {_short(v)}"
             )
         return v
 
@@ -281,14 +502,16 @@ class BuildingConfig(_Model):
                 and not isinstance(row[2], bool)
             )
             if not ok:
-                raise ValueError(f"entry {i}: expected [node, node-or-outdoor, R], found {row!r}")
+                raise ValueError(
+                    f"entry {i}: expected [node, node-or-outdoor, R], found {_short(row)}"
+                )
             if not (row[2] > 0 and math.isfinite(row[2])):
                 raise ValueError(
                     f"entry {i}: resistance must be positive and finite, found {row[2]}"
                 )
             if row[0] == row[1]:
                 raise ValueError(
-                    f"entry {i}: a resistance joins two different nodes, found {row!r}"
+                    f"entry {i}: a resistance joins two different nodes, found {_short(row)}"
                 )
         return v
 
@@ -377,7 +600,7 @@ def _check_intervals(rows: list, what: str, n_fields: int) -> list[tuple[int, in
     for i, row in enumerate(rows):
         if not isinstance(row, list) or len(row) != n_fields:
             shape = "[start, end]" if n_fields == 2 else "[start, end, price]"
-            raise ValueError(f"{what} entry {i}: expected {shape}, found {row!r}")
+            raise ValueError(f"{what} entry {i}: expected {shape}, found {_short(row)}")
         a, b = parse_clock(row[0]), parse_clock(row[1])
         if a >= b:
             raise ValueError(f"{what} entry {i}: start {row[0]} must come before end {row[1]}")
@@ -536,7 +759,7 @@ class TariffConfig(_Model):
         for i, row in enumerate(v):
             p = row[2]
             if isinstance(p, bool) or not isinstance(p, int | float) or not math.isfinite(p):
-                raise ValueError(f"tou entry {i}: expected a price per kWh, found {p!r}")
+                raise ValueError(f"tou entry {i}: expected a price per kWh, found {_short(p)}")
             if p < 0:
                 raise ValueError(f"tou entry {i}: price must not be negative, found {p}")
         order = sorted(range(len(spans)), key=lambda i: spans[i])
@@ -922,6 +1145,9 @@ def set_override(data: dict[str, Any], assignment: str) -> None:
         raise ScenarioError(f"--set: malformed key path {key!r}")
     try:
         value = yaml_load(text)
+    except ScenarioError as exc:  # a duplicate key or an alias bomb in the value
+        inner = f"{key}.{exc.key}" if exc.key else key
+        raise ScenarioError(f"--set {key}: {exc.message}", key=inner) from None
     except yaml.YAMLError as exc:
         raise ScenarioError(f"--set {key}: value is not valid YAML ({exc})", key=key) from None
     assign(data, ".".join(path), value, context="--set: ")
@@ -1115,7 +1341,7 @@ def _format_error(
     elif kind == UNKNOWN_MODEL:
         found = err.get("input")
         msg = (
-            f"{err['msg']} (found {found.get('model')!r})"
+            f"{err['msg']} (found {_short(found.get('model'))})"
             if isinstance(found, dict)
             else err["msg"]
         )
@@ -1124,7 +1350,7 @@ def _format_error(
     else:
         msg = err["msg"].removeprefix("Value error, ")
         if kind not in ("value_error", "assertion_error"):
-            msg += f" (found {err.get('input')!r})"
+            msg += f" (found {_short(err.get('input'))})"
     return ScenarioError(msg, file=file, key=key or None, line=line)
 
 
@@ -1223,6 +1449,8 @@ def read_yaml(path: str | Path) -> tuple[Any, str]:
         raise ScenarioError("expected a YAML text file, found binary data", file=str(p))
     try:
         data = yaml_load(text)
+    except ScenarioError as exc:  # a duplicate key or an alias bomb
+        raise ScenarioError(exc.message, file=str(p), key=exc.key, line=exc.line) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         problem = getattr(exc, "problem", None) or str(exc)
@@ -1381,4 +1609,4 @@ def scenario_json_schema() -> dict[str, Any]:
 
 def dump_scenario(scenario: Scenario) -> str:
     """YAML text of a scenario with every default filled in."""
-    return yaml.safe_dump(scenario.to_dict(), sort_keys=False, allow_unicode=True)
+    return yaml.dump(scenario.to_dict(), Dumper=YamlDumper, sort_keys=False, allow_unicode=True)

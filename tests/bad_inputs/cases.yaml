@@ -321,3 +321,18 @@
 - file: loads-csv-1e400.yaml
   fragment: "row 11 (time 2026-07-15T16:15:00-07:00), column 'load_kw': inf is not a finite number"
   key: 'loads.csv'
+- file: yaml-duplicate-key.yaml
+  fragment: "duplicate key 'cop': first at line 10, again at line 11"
+  key: 'building.cop'
+- file: yaml-duplicate-key-in-flow-mapping.yaml
+  fragment: "duplicate key 'occupied'"
+  key: 'loads.inflexible_kw.occupied'
+- file: yaml-alias-bomb.yaml
+  fragment: 'aliases expand the document to more than'
+  key: null
+- file: yaml-recursive-alias.yaml
+  fragment: 'an alias refers to itself'
+  key: null
+- file: yaml-long-value.yaml
+  fragment: 'characters)'
+  key: 'building.nodes.room.capacitance_j_per_k'
