@@ -567,6 +567,17 @@ class BuildingConfig(_Model):
             for n in self.nodes.values()
         ]
 
+    def network(self) -> rc_network.ContinuousModel:
+        """Return the building's RC network in continuous time (A_c, B_c, E_c, C)."""
+        return rc_network.continuous_model(
+            capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in self.nodes.items()},
+            resistances_k_per_w=[tuple(r) for r in self.resistances_k_per_w],
+            solar_aperture_m2={k: n.solar_aperture_m2 for k, n in self.nodes.items()},
+            internal_gain_fraction={k: n.internal_gain_fraction for k, n in self.nodes.items()},
+            zones=list(self.zones),
+            cp_air_j_per_kg_k=self.cp_air_j_per_kg_k,
+        )
+
 
 def _refuse_column_clashes(nodes: list[str], zones: list[str]) -> None:
     """Refuse a node or zone whose name would make a column that trace.csv already has.
@@ -1082,17 +1093,8 @@ class Scenario(_Model):
         A node of a heat capacity or resistances far from physical ones (1e-300) makes
         the matrix exponential overflow or lose its invariant to rounding.
         """
-        b = self.building
-        network = rc_network.continuous_model(
-            capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in b.nodes.items()},
-            resistances_k_per_w=[tuple(r) for r in b.resistances_k_per_w],
-            solar_aperture_m2={k: n.solar_aperture_m2 for k, n in b.nodes.items()},
-            internal_gain_fraction={k: n.internal_gain_fraction for k, n in b.nodes.items()},
-            zones=list(b.zones),
-            cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
-        )
         try:
-            rc_network.discretise(network, self.time.dt_s)
+            rc_network.discretise(self.building.network(), self.time.dt_s)
         except rc_network.DiscretisationError as exc:
             raise KeyedError(("building", "nodes", exc.node), str(exc)) from None
         return self

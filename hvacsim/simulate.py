@@ -34,16 +34,7 @@ log = logging.getLogger(__name__)
 
 def thermal_model(scenario: Scenario) -> rc_network.DiscreteModel:
     """Return the building's discretised RC network."""
-    b = scenario.building
-    cont = rc_network.continuous_model(
-        capacitance_j_per_k={k: n.capacitance_j_per_k for k, n in b.nodes.items()},
-        resistances_k_per_w=[tuple(r) for r in b.resistances_k_per_w],
-        solar_aperture_m2={k: n.solar_aperture_m2 for k, n in b.nodes.items()},
-        internal_gain_fraction={k: n.internal_gain_fraction for k, n in b.nodes.items()},
-        zones=list(b.zones),
-        cp_air_j_per_kg_k=b.cp_air_j_per_kg_k,
-    )
-    return rc_network.discretise(cont, scenario.time.dt_s)
+    return rc_network.discretise(scenario.building.network(), scenario.time.dt_s)
 
 
 def structure_of(scenario: Scenario) -> Structure:
