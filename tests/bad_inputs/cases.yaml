@@ -336,3 +336,12 @@
 - file: yaml-long-value.yaml
   fragment: 'characters)'
   key: 'building.nodes.room.capacitance_j_per_k'
+- file: solver-option-out-of-range.yaml
+  fragment: '0 < (1e-08) <= +inf'
+  key: 'controller.solver.options.tol'
+- file: solver-option-unknown.yaml
+  fragment: 'It is not a valid option'
+  key: 'controller.solver.options.mu_strategie'
+- file: solver-linear-solver-missing.yaml
+  fragment: 'part of this Ipopt build'
+  key: 'controller.solver.options.linear_solver'
