@@ -1,24 +1,35 @@
 """Per-step profiles of a run: schedules, the controller's forecast and the truth.
 
-The forecast is the nominal profile (built-in or from files). The plant sees the
-truth D = d + ε, ε ~ N(0, σ²) drawn once per step from a generator seeded with
-``forecast_error.seed``; every column's errors are always drawn, so adding a σ for
-one quantity does not change the others' draws. Irradiance, internal gains and
-loads cannot be negative: where the error would make them so the truth is set to
-zero, and the number of such steps is logged and reported.
+The nominal profile comes from the built-in schedules and the data files. What the
+controller is told and what the plant meets follow from the scenario's forecast-error
+model (:mod:`hvacsim.forecasts`): under ``white`` (the default) the forecast is the
+nominal profile and the truth is D = d + ε, ε ~ N(0, σ²) drawn once per step from a
+generator seeded with ``forecast_error.seed``; every column's errors are always drawn, so
+adding a σ for one quantity does not change the others' draws. Irradiance, internal gains
+and loads cannot be negative: where the error would make them so the truth is set to
+zero, and the number of such steps is logged and reported. Under ``ar1`` the truth is the
+nominal weather and each step is told its own forecast (:meth:`Profiles.told`).
 """
 
 from __future__ import annotations
 
 import logging
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 import pandas as pd
 
-from hvacsim.components.pv import PVWeather
+from hvacsim.components.pv import PV, PVWeather
 from hvacsim.errors import DataError
+from hvacsim.forecasts import (
+    BOPTEST_LEAD_H,
+    AR1ForecastError,
+    ForecastBasis,
+    ForecastErrorConfig,
+    clear_sky_bound_w_m2,
+    daily_maximum_bound_w_m2,
+)
 from hvacsim.io.epw import EpwLocation, read_epw_steps
 from hvacsim.io.timeseries import read_csv_series
 from hvacsim.physics import schedule, weather
@@ -26,10 +37,6 @@ from hvacsim.scenario import Scenario, parse_clock
 
 log = logging.getLogger(__name__)
 
-# the columns with a forecast error (forecast_error.std)
-NoisyColumn = Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"]
-NOISY: tuple[NoisyColumn, ...] = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw")
-NON_NEGATIVE = ("solar_w_m2", "internal_gain_w", "load_kw")
 DISTURBANCE_COLUMNS = ("outdoor_temp_c", "solar_w_m2", "internal_gain_w")
 # weather columns that a CSV file may add (used by pv.model pvwatts)
 WEATHER_OPTIONAL = ("dni_w_m2", "dhi_w_m2", "wind_speed_m_s")
@@ -40,9 +47,12 @@ HOUR = pd.Timedelta("1h")
 class Profiles:
     """Everything indexed by step 0 … L−1 (the run plus its last prediction window).
 
-    ``forecast`` and ``truth`` have the columns outdoor_temp_c, solar_w_m2,
-    internal_gain_w, load_kw, pv_kw; ``temp_min_c``/``temp_max_c`` are NaN where
-    there is no limit.
+    ``forecast`` (the nominal profile) and ``truth`` have the columns outdoor_temp_c,
+    solar_w_m2, internal_gain_w, load_kw, pv_kw; ``temp_min_c``/``temp_max_c`` are NaN
+    where there is no limit. The window the controller is told at a step is
+    :meth:`told` (under ``forecast_error.model: white`` the rows of ``forecast``).
+    ``clipped_steps`` counts the steps whose truth was set to 0; ``forecast_clipped`` the
+    irradiance forecast values (issue time × lead) that model ar1 clipped.
     """
 
     index: pd.DatetimeIndex
@@ -55,6 +65,29 @@ class Profiles:
     clipped_steps: dict[str, int] = field(default_factory=dict)
     # occupied fraction of each step in [0, 1] (0/1 from daily intervals); None: occupied
     occupied_fraction: np.ndarray | None = None
+    # the forecast-error model and what its windows are made from; None: ``forecast``
+    error_model: ForecastErrorConfig | None = None
+    basis: ForecastBasis | None = None
+    forecast_clipped: dict[str, int] = field(default_factory=dict)
+
+    def told(self, t: int, w: int) -> pd.DataFrame:
+        """Return the forecast the controller is told at step ``t`` of the steps t … t+w−1.
+
+        Parameters
+        ----------
+        t
+            The issue time (the current step).
+        w
+            The window length [steps].
+
+        Returns
+        -------
+        pandas.DataFrame
+            One row per step of the window, with the columns of ``forecast``.
+        """
+        if self.error_model is None or self.basis is None:
+            return self.forecast.iloc[t : t + w]
+        return self.error_model.window(t, w, self.basis)
 
 
 def profile_length(scenario: Scenario) -> int:
@@ -226,18 +259,8 @@ def build_profiles(scenario: Scenario) -> Profiles:
         _non_negative(load_s, load_csv, "loads.csv", "load_kw")
         fc["load_kw"] = load_s.reindex(index)
 
-    rng = np.random.default_rng(scenario.forecast_error.seed)
-    eps = rng.standard_normal((length, len(NOISY)))
-    sigma = np.array([scenario.forecast_error.std.get(c, 0.0) for c in NOISY])
-    truth = fc.copy()
-    clipped: dict[str, int] = {}
-    for j, col in enumerate(NOISY):
-        truth[col] = fc[col].to_numpy() + sigma[j] * eps[:, j]
-        if col in NON_NEGATIVE:
-            neg = truth[col].to_numpy() < 0
-            if neg.any():
-                clipped[col] = int(neg.sum())
-                truth.loc[neg, col] = 0.0
+    error_model = scenario.forecast_error
+    truth, clipped = error_model.truth(fc)
 
     pv = scenario.pv
     if pv is None:
@@ -250,4 +273,95 @@ def build_profiles(scenario: Scenario) -> Profiles:
     else:
         weather_pv = PVWeather(fc, truth, met, step, epw_location)
         fc["pv_kw"], truth["pv_kw"] = pv.profiles_kw(weather_pv)
-    return Profiles(index, occupied, lo, hi, price, fc, truth, clipped, fraction)
+    basis = ForecastBasis(fc, tc.dt_s / 3600.0, _pv_of_weather(fc, met, step, epw_location, pv))
+    forecast_clipped: dict[str, int] = {}
+    if isinstance(error_model, AR1ForecastError):
+        basis, forecast_clipped = _ar1_basis(scenario, error_model, basis, epw_location)
+    return Profiles(
+        index,
+        occupied,
+        lo,
+        hi,
+        price,
+        fc,
+        truth,
+        clipped,
+        fraction,
+        error_model,
+        basis,
+        forecast_clipped,
+    )
+
+
+def _pv_of_weather(
+    nominal: pd.DataFrame,
+    met: pd.DataFrame,
+    step: pd.Timedelta,
+    site: EpwLocation | None,
+    pv: PV | None,
+) -> Callable[[slice, pd.DataFrame], np.ndarray]:
+    """Return the PV power of other weather on rows of the nominal profile [kW].
+
+    A measured PV profile (``pv.csv``) and no PV give the nominal PV power. A PV model is
+    evaluated as for the truth: the other weather takes the place of the truth, the
+    nominal weather (and the weather source's DNI/DHI, scaled to the other GHI) that of
+    the forecast (:meth:`hvacsim.components.pv.PV.profiles_kw`).
+    """
+
+    def pv_kw(rows: slice, weather: pd.DataFrame) -> np.ndarray:
+        if pv is None or pv.profile_csv is not None:
+            return nominal["pv_kw"].to_numpy(float)[rows]
+        frame = PVWeather(nominal.iloc[rows], weather, met.iloc[rows], step, site)
+        return pv.profiles_kw(frame)[1]
+
+    return pv_kw
+
+
+def _ar1_basis(
+    scenario: Scenario,
+    model: AR1ForecastError,
+    basis: ForecastBasis,
+    epw_location: EpwLocation | None,
+) -> tuple[ForecastBasis, dict[str, int]]:
+    """Add the irradiance bound to ``basis`` and count what the bounds clip over the run.
+
+    The bound is pvlib's clear-sky GHI where the weather has a site (the EPW file's
+    LOCATION, else a pvwatts array's ``pv.location``), else the nominal day's maximum.
+    """
+    nominal = basis.nominal
+    index = pd.DatetimeIndex(nominal.index)
+    solar = nominal["solar_w_m2"].to_numpy(float)
+    pv_location = getattr(scenario.pv, "location", None)
+    site = epw_location if epw_location is not None else pv_location
+    if site is not None:
+        bound = clear_sky_bound_w_m2(index, scenario.time.step_td, solar, site)
+        what = "clear-sky"
+        source = "the EPW file's site" if epw_location is not None else "pv.location"
+        told = f"pvlib's clear-sky GHI at {source} ({site.latitude:g}, {site.longitude:g})"
+    else:
+        bound = daily_maximum_bound_w_m2(index, solar)
+        what, told = "daily-maximum", "the nominal day's highest irradiance (no site known)"
+    basis = ForecastBasis(nominal, basis.step_h, basis.pv_kw, bound, what)
+    n = scenario.time.n_steps
+    shrinking = scenario.controller.horizon_mode == "shrinking"
+    windows = [(t, n - t if shrinking else scenario.horizon_steps) for t in range(n)]
+    longest_h = max(w for _, w in windows) * basis.step_h - basis.step_h
+    if longest_h > BOPTEST_LEAD_H:
+        log.warning(
+            "forecast_error ar1: the window reaches %g h ahead; BOPTEST calibrated its "
+            "parameter sets for leads up to %g h and serves no longer forecasts; the AR(1) "
+            "process is carried on beyond",
+            longest_h,
+            BOPTEST_LEAD_H,
+        )
+    counts = model.clipped_values(windows, basis)
+    if model.solar is not None:
+        log.info(
+            "forecast_error ar1: irradiance forecasts bounded by %s; %d of %d daytime "
+            "forecast values (issue time × lead) clipped to 0, %d to the bound",
+            told,
+            counts["solar_w_m2_negative"],
+            counts["solar_w_m2_daytime"],
+            counts["solar_w_m2_above_bound"],
+        )
+    return basis, counts

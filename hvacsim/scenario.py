@@ -40,6 +40,7 @@ from hvacsim.components.pv import PaperPV, PVWattsPV
 from hvacsim.datafile import DATA_FILE, DataFile
 from hvacsim.errors import KeyedError, ScenarioError
 from hvacsim.fields import FiniteFloat, Fraction, NonNegFloat, PosFloat
+from hvacsim.forecasts import ForecastErrorConfig, WhiteForecastError
 from hvacsim.physics import rc_network
 
 log = logging.getLogger(__name__)
@@ -839,15 +840,6 @@ PVConfig = Annotated[
 ]
 
 
-class ForecastErrorConfig(_Model):
-    """Gaussian forecast error: truth = forecast + N(0, std²), seeded."""
-
-    seed: int = Field(default=0, description="seed of the forecast-error generator")
-    std: dict[
-        Literal["outdoor_temp_c", "solar_w_m2", "internal_gain_w", "load_kw"], NonNegFloat
-    ] = Field(default_factory=dict, description="standard deviation of each disturbance's error")
-
-
 def _default_ipopt_options() -> IpoptOptions:
     """Return the Ipopt options of a scenario that gives none: a tolerance of 1e-8."""
     return {"tol": 1e-8}
@@ -1037,7 +1029,10 @@ class Scenario(_Model):
     loads: LoadsConfig
     pv: PVConfig | None = None
     battery: BatteryConfig | None = None
-    forecast_error: ForecastErrorConfig = Field(default_factory=ForecastErrorConfig)
+    forecast_error: ForecastErrorConfig = Field(
+        default_factory=WhiteForecastError,
+        description="forecast-error model: white (the source paper's) or ar1 (BOPTEST's)",
+    )
     controller: ControllerConfig = Field(default_factory=ControllerConfig)
     plant: PlantConfig = Field(default_factory=PlantConfig)
 

@@ -99,9 +99,8 @@ class ClosedLoop:
         self.scenario = scenario
         self.structure = structure_of(scenario)
         self.profiles: Profiles = build_profiles(scenario)
-        # what the controller is told: the forecast, or the truth itself
-        perfect = scenario.controller.forecast == "perfect"
-        self.told = self.profiles.truth if perfect else self.profiles.forecast
+        # what the controller is told: the forecast-error model's window, or the truth itself
+        self.perfect = scenario.controller.forecast == "perfect"
         self.plant: Plant = (
             plant
             if plant is not None
@@ -131,7 +130,7 @@ class ClosedLoop:
         """Return the controller's view at the current step: measurement and forecast."""
         k, w, p = self.k, self.window(), self.profiles
         sl = slice(k, k + w)
-        fc = self.told.iloc[sl]
+        fc = p.truth.iloc[sl] if self.perfect else p.told(k, w)
         m = self.structure.n_zones
         band = slice(k + 1, k + w + 1)
         dist = fc[list(DISTURBANCE_COLUMNS)].to_numpy(float)
@@ -168,7 +167,12 @@ class ClosedLoop:
         if k == 0:
             self.first_plan, self.first_data = decision.plan, data
         truth = Disturbance(**{c: float(p.truth.iloc[k][c]) for c in _DIST_FIELDS})
-        fcst = Disturbance(**{c: float(self.told.iloc[k][c]) for c in _DIST_FIELDS})
+        told = zip(DISTURBANCE_COLUMNS, data.disturbances[0], strict=True)
+        fcst = Disturbance(  # what the controller was told of this step
+            **{c: float(v) for c, v in told},
+            load_kw=float(data.load_kw[0]),
+            pv_kw=float(data.pv_kw[0]),
+        )
         now = self.measurement
         nxt = self.plant.step(decision.control, truth)
         if nxt.meter is None:

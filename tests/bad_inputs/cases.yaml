@@ -345,3 +345,24 @@
 - file: solver-linear-solver-missing.yaml
   fragment: 'part of this Ipopt build'
   key: 'controller.solver.options.linear_solver'
+- file: forecast-model-unknown.yaml
+  fragment: "expected forecast_error.model 'white' or 'ar1' (found 'gaussian')"
+  key: 'forecast_error.model'
+- file: forecast-ar1-without-uncertainty.yaml
+  fragment: "model ar1 needs BOPTEST's uncertainty (low, medium or high)"
+  key: 'forecast_error.uncertainty'
+- file: forecast-ar1-temperature-in-std.yaml
+  fragment: 'std applies to internal_gain_w and load_kw only'
+  key: 'forecast_error.std.outdoor_temp_c'
+- file: forecast-ar1-unknown-level.yaml
+  fragment: "'low', 'medium' or 'high'"
+  key: 'forecast_error.uncertainty'
+- file: forecast-white-with-ar1-key.yaml
+  fragment: "['uncertainty'] apply to forecast_error.model 'ar1' only (the model is 'white')"
+  key: 'forecast_error.uncertainty'
+- file: forecast-seed-negative.yaml
+  fragment: 'greater than or equal to 0'
+  key: 'forecast_error.seed'
+- file: forecast-ar1-phi-above-one.yaml
+  fragment: 'less than or equal to 1'
+  key: 'forecast_error.outdoor_temp_c.phi'
