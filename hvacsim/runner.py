@@ -319,6 +319,15 @@ def _run(
                 count,
                 len(loop.profiles.index),
             )
+        clipped = loop.profiles.forecast_clipped
+        if clipped.get("solar_w_m2_daytime"):
+            log.info(
+                "forecast_error ar1: %d of %d daytime irradiance forecast values (issue time "
+                "× lead) clipped to 0, %d to the bound",
+                clipped["solar_w_m2_negative"],
+                clipped["solar_w_m2_daytime"],
+                clipped["solar_w_m2_above_bound"],
+            )
         nodes, zones = list(loop.plant.node_names), list(loop.structure.thermal.zone_names)
         if resume:
             loop.restore(saved)
@@ -364,6 +373,7 @@ def _run(
         first = trace["objective"].iloc[0]
         kpis["first_solve_objective"] = None if pd.isna(first) else float(first)
         kpis["truth_clipped_steps"] = loop.profiles.clipped_steps
+        kpis["forecast_clipped_values"] = loop.profiles.forecast_clipped
         kpis["final_state"] = {
             **{
                 f"temp_{n}_c": float(t) for n, t in zip(nodes, recorded_temps_c(final), strict=True)

@@ -28,6 +28,7 @@ API: list[tuple[str, list[str] | None]] = [
     ("hvacsim.controllers.linear_mpc", ["LinearMPC"]),
     ("hvacsim.controllers.thermostat", ["Thermostat", "ThermostatLaw"]),
     ("hvacsim.estimators", None),
+    ("hvacsim.forecasts", ["WhiteForecastError", "AR1ForecastError"]),
     ("hvacsim.components", None),
     ("hvacsim.mpc.solver", ["IpoptSolver", "SolveResult"]),
     ("hvacsim.kpis", ["compute_kpis", "bill_kpis", "billing_periods"]),
