@@ -37,9 +37,8 @@ from pydantic_core import ErrorDetails
 
 from hvacsim.components.battery import PaperBattery, SplitBattery
 from hvacsim.components.pv import PaperPV, PVWattsPV
-from hvacsim.datafile import DATA_FILE, DataFile
 from hvacsim.errors import KeyedError, ScenarioError
-from hvacsim.fields import FiniteFloat, Fraction, NonNegFloat, PosFloat
+from hvacsim.fields import DATA_FILE, DataFile, FiniteFloat, Fraction, NonNegFloat, PosFloat
 from hvacsim.forecasts import ForecastErrorConfig, WhiteForecastError
 from hvacsim.physics import rc_network
 

@@ -24,9 +24,8 @@ import numpy.typing as npt
 import pandas as pd
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from hvacsim.datafile import DataFile
 from hvacsim.errors import KeyedError
-from hvacsim.fields import FiniteFloat, Fraction, NonNegFloat
+from hvacsim.fields import DataFile, FiniteFloat, Fraction, NonNegFloat
 
 __all__ = [
     "PV_MODELS",
