@@ -1070,14 +1070,6 @@ class Scenario(_Model):
                     f"({self.time.step}): with steps shorter than the demand interval the "
                     "interval's mean power is not modelled; set demand_interval to the step",
                 )
-        if self.controller.kind == "thermostat":
-            for key, value in (("occupancy.csv", self.occupancy.csv), ("tariff.csv", t.csv)):
-                if value is not None:
-                    raise KeyedError(
-                        key,
-                        f"controller.kind 'thermostat' reads daily schedules; {key} is not "
-                        "supported by it (use nl-empc or linear-mpc)",
-                    )
         return self
 
     @model_validator(mode="after")

@@ -11,7 +11,9 @@ No optimisation and no prediction. Each step:
   power, at the step's forecast outdoor temperature, would exceed P_H,max. While unoccupied
   the HVAC is off: zero flow (even if u_min > 0) and the integral reset.
 - **Battery**: charge at full rate in the steps at the tariff's cheapest price, discharge
-  at full rate in the steps at its most expensive price, idle otherwise. The rate is cut so
+  at full rate in the steps at its most expensive price, idle otherwise. With real-time
+  prices (``tariff.csv``), the cheapest and dearest prices are those of the prices known
+  for the step's window (``controller.horizon``, the day ahead by default). The rate is cut so
   that the SOC stays in [E⁻, E⁺] after the step, and a discharge is cut to the step's
   forecast demand (HVAC + load − PV), since the surplus could not be exported. With a flat
   tariff the battery stays idle.
@@ -127,21 +129,22 @@ class Thermostat:
     law
         The PI law.
     cheapest_per_kwh, dearest_per_kwh
-        The prices at which the battery charges and discharges [currency/kWh] (the
-        tariff's lowest and highest).
+        The prices at which the battery charges and discharges [currency/kWh] (a TOU
+        tariff's lowest and highest); None: the lowest and highest price of each step's
+        window (real-time prices).
     """
 
     def __init__(
         self,
         structure: Structure,
         law: ThermostatLaw,
-        cheapest_per_kwh: float,
-        dearest_per_kwh: float,
+        cheapest_per_kwh: float | None,
+        dearest_per_kwh: float | None,
     ) -> None:
         self.st = structure
         self.law = law
-        self.cheapest_per_kwh = float(cheapest_per_kwh)
-        self.dearest_per_kwh = float(dearest_per_kwh)
+        self.cheapest_per_kwh = None if cheapest_per_kwh is None else float(cheapest_per_kwh)
+        self.dearest_per_kwh = None if dearest_per_kwh is None else float(dearest_per_kwh)
         self.integral_k_s = np.zeros(structure.n_zones)
 
     def checkpoint(self) -> dict[str, np.ndarray]:
@@ -182,12 +185,15 @@ class Thermostat:
                 + float(data.load_kw[0])
                 - float(data.pv_kw[0])
             )
+            window = np.asarray(data.price_per_kwh, dtype=float)
+            cheapest = self.cheapest_per_kwh
+            dearest = self.dearest_per_kwh
             p_bat = battery_rule_kw(
                 st.battery,
                 soc,
-                float(data.price_per_kwh[0]),
-                self.cheapest_per_kwh,
-                self.dearest_per_kwh,
+                float(window[0]),
+                float(window.min()) if cheapest is None else cheapest,
+                float(window.max()) if dearest is None else dearest,
                 st.dt_h,
                 demand,
             )
@@ -232,18 +238,23 @@ def make_thermostat(scenario: Scenario, structure: Structure, solver: object = N
         integral_time_s=cfg.integral_time_s,
     )
     tou = scenario.tariff.tou
-    if tou is None:  # the schema refuses tariff.csv with this controller
-        raise ScenarioError(
-            "controller.kind 'thermostat' needs a time-of-use tariff (tariff.tou)",
-            key="tariff.tou",
+    law_text = (
+        f"thermostat: set-point {law.setpoint_c:.2f} °C, K_p "
+        f"{law.proportional_gain_kg_s_per_k:.3g} kg/s per K, T_i "
+        + ("none" if law.integral_time_s is None else f"{law.integral_time_s:g} s")
+    )
+    if tou is None:  # real-time prices: the extremes of each step's window
+        log.info(
+            "%s; battery charges at the lowest and discharges at the highest price of the "
+            "prices known for each step's window (%s)",
+            law_text,
+            scenario.controller.horizon,
         )
+        return Thermostat(structure, law, None, None)
     prices = [float(p) for _, _, p in tou]
     log.info(
-        "thermostat: set-point %.2f °C, K_p %.3g kg/s per K, T_i %s; battery charges at "
-        "%.4g and discharges at %.4g %s/kWh",
-        law.setpoint_c,
-        law.proportional_gain_kg_s_per_k,
-        "none" if law.integral_time_s is None else f"{law.integral_time_s:g} s",
+        "%s; battery charges at %.4g and discharges at %.4g %s/kWh",
+        law_text,
         min(prices),
         max(prices),
         scenario.tariff.currency,

@@ -258,9 +258,6 @@
 - file: weather-builtin-and-epw.yaml
   fragment: "exactly one of 'builtin', 'csv' or 'epw'"
   key: 'weather'
-- file: thermostat-with-tariff-csv.yaml
-  fragment: 'is not supported by it'
-  key: 'tariff.csv'
 - file: loads-csv-negative.yaml
   fragment: 'load_kw must not be negative'
   key: 'loads.csv'

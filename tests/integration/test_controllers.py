@@ -402,3 +402,48 @@ def test_a_resumed_loop_continues_exactly(scenarios_dir, sets):
         np.testing.assert_array_equal(a.decision.control.flow_kg_s, b.decision.control.flow_kg_s)
         assert a.decision.control.battery_power_kw == b.decision.control.battery_power_kw
         np.testing.assert_array_equal(a.measurement.node_temps_c, b.measurement.node_temps_c)
+
+
+def test_thermostat_under_real_time_prices_and_csv_occupancy(scenarios_dir, tmp_path):
+    """With tariff.csv the battery charges in the steps at the lowest price of the prices
+    known for the step's window and discharges at the highest; with occupancy.csv the
+    PI law runs in the steps the file says are occupied (checked against the CSV files
+    written here, not against hvacsim's profiles)."""
+    import pandas as pd
+
+    times = pd.date_range("2026-07-15 15:00", periods=24, freq="15min", tz="America/Los_Angeles")
+    prices = np.round(0.10 + 0.05 * np.sin(np.arange(24) / 2.0), 4)
+    occupied = (np.arange(24) >= 4).astype(int)  # nobody until 16:00
+    iso = [t.isoformat() for t in times]
+    pd.DataFrame({"time": iso, "price_per_kwh": prices}).to_csv(tmp_path / "p.csv", index=False)
+    pd.DataFrame({"time": iso, "occupied": occupied}).to_csv(tmp_path / "o.csv", index=False)
+    sc = load_scenario(
+        scenarios_dir / "smoke.yaml",
+        [
+            "controller.kind=thermostat",
+            f"tariff={{csv: {tmp_path / 'p.csv'}}}",
+            "occupancy.occupied=null",
+            f"occupancy.csv={tmp_path / 'o.csv'}",
+            "battery.soc_initial=0.6",
+            "pv=null",  # so that there is demand for a discharge to cover
+        ],
+    )
+    loop = ClosedLoop(sc)
+    w = sc.horizon_steps
+    charged = discharged = 0
+    for k in range(sc.time.n_steps):
+        rec = loop.advance()
+        window = prices[k : k + w]
+        p_bat = rec.decision.control.battery_power_kw
+        if prices[k] == window.min():
+            assert p_bat > 0 or rec.measurement.soc >= sc.battery.soc_max - 1e-9, k
+            charged += p_bat > 0
+        elif prices[k] == window.max():
+            assert p_bat <= 0, k
+            discharged += p_bat < 0
+        else:
+            assert p_bat == 0.0, k
+        flow = rec.decision.control.flow_kg_s[0]
+        if not occupied[k]:
+            assert flow == 0.0, k
+    assert charged > 0 and discharged > 0
