@@ -978,6 +978,12 @@ class ControllerConfig(_Model):
     comfort_penalty_per_kh: PosFloat = Field(
         default=10.0, description="price of comfort-band violation [currency per K·h]"
     )
+    move_penalty_per_kg2_s2: NonNegFloat = Field(
+        default=0.0,
+        description="MPC kinds: price of changing a zone's supply-air flow from one step to "
+        "the next, penalty · Σ (u_k − u_{k−1})², the first step against the flow applied "
+        "last [currency per (kg/s)²]; 0: none",
+    )
     comfort_margin_k: NonNegFloat = Field(
         default=0.2,
         description="back-off: the band the controller plans for is narrowed by this on "

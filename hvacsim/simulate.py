@@ -21,7 +21,16 @@ from hvacsim.physics import rc_network
 from hvacsim.plants import Plant, make_plant
 from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
 from hvacsim.scenario import Scenario
-from hvacsim.system import Decision, Disturbance, Measurement, Meter, Plan, StepData, Structure
+from hvacsim.system import (
+    Control,
+    Decision,
+    Disturbance,
+    Measurement,
+    Meter,
+    Plan,
+    StepData,
+    Structure,
+)
 
 __all__ = ["CHECKPOINT_FORMAT", "ClosedLoop", "StepRecord", "structure_of", "thermal_model"]
 
@@ -53,6 +62,7 @@ def structure_of(scenario: Scenario) -> Structure:
         battery=scenario.battery,
         comfort_penalty_per_kh=scenario.controller.comfort_penalty_per_kh,
         demand_charge_per_kw=scenario.tariff.demand_charge_per_kw,
+        move_penalty_per_kg2_s2=scenario.controller.move_penalty_per_kg2_s2,
     )
 
 
@@ -271,6 +281,9 @@ def _measurement_arrays(m: Measurement):
         yield "node_temps_c", np.asarray(m.node_temps_c, dtype=float)
     if m.meter is not None:
         yield "meter", np.array([getattr(m.meter, f.name) for f in fields(Meter)])
+    if m.applied is not None:
+        yield "applied_flow_kg_s", np.asarray(m.applied.flow_kg_s, dtype=float)
+        yield "applied_battery_power_kw", np.asarray(m.applied.battery_power_kw)
 
 
 def _measurement_of(saved: dict[str, np.ndarray]) -> Measurement:
@@ -283,6 +296,12 @@ def _measurement_of(saved: dict[str, np.ndarray]) -> Measurement:
         if "node_temps_c" in saved
         else None,
         meter=None if meter is None else Meter(*(float(v) for v in meter)),
+        applied=Control(
+            np.array(saved["applied_flow_kg_s"], dtype=float),
+            float(saved["applied_battery_power_kw"]),
+        )
+        if "applied_flow_kg_s" in saved
+        else None,
     )
 
 

@@ -50,6 +50,9 @@ class Structure:
         Price of comfort-band violation [currency per K·h].
     demand_charge_per_kw
         Demand charge on the billing window's peak grid power [currency/kW]; 0: none.
+    move_penalty_per_kg2_s2
+        Price of changing a zone's supply-air flow from one step to the next,
+        penalty · (u_k − u_{k−1})² [currency per (kg/s)²]; 0: none.
     """
 
     thermal: DiscreteModel
@@ -58,6 +61,7 @@ class Structure:
     battery: Battery | None
     comfort_penalty_per_kh: float
     demand_charge_per_kw: float = 0.0
+    move_penalty_per_kg2_s2: float = 0.0
 
     @property
     def dt_h(self) -> float:
@@ -148,12 +152,16 @@ class Measurement:
         simulated RC network); None otherwise (a real building, EnergyPlus).
     meter
         The meters over the step that just ended; None before the first step.
+    applied
+        The control the plant applied over the step that just ended (the actuators'
+        positions); None before the first step or where the plant does not report it.
     """
 
     room_temps_c: np.ndarray
     soc: float | None
     node_temps_c: np.ndarray | None = None
     meter: Meter | None = None
+    applied: Control | None = None
 
 
 @dataclass(frozen=True)

@@ -226,7 +226,34 @@ def add_grid_comfort_and_objective(
     total = mdl.energy_cost + mdl.comfort_cost
     if st.demand_charge_per_kw > 0:
         total = total + add_demand_charge(mdl, st)
+    if st.move_penalty_per_kg2_s2 > 0:
+        total = total + add_move_penalty(mdl, st)
     mdl.objective = pyo.Objective(expr=total, sense=pyo.minimize)
+
+
+def add_move_penalty(mdl: pyo.ConcreteModel, st: Structure) -> pyo.Expression:
+    """Add the price of changing the flows from one step to the next.
+
+    penalty · [w_prev Σ_z (u_0,z − u_prev,z)² + Σ_{k ≥ 1} Σ_z (u_k,z − u_{k−1,z})²], with
+    ``uprev`` the flows the plant applied over the last step and ``wprev`` 1 where it
+    reported them (data of each step).
+
+    Returns
+    -------
+    pyomo.Expression
+        The move cost (expression ``move_cost``).
+    """
+    declare_datum(mdl, "uprev", mdl.Z)
+    declare_datum(mdl, "wprev")
+    penalty = st.move_penalty_per_kg2_s2
+
+    @mdl.Expression()
+    def move_cost(b):
+        first = b.wprev * sum((b.u[0, z] - b.uprev[z]) ** 2 for z in b.Z)
+        rest = sum((b.u[k, z] - b.u[k - 1, z]) ** 2 for k in b.K if k > 0 for z in b.Z)
+        return penalty * (first + rest)
+
+    return mdl.move_cost
 
 
 def add_demand_charge(mdl: pyo.ConcreteModel, st: Structure) -> pyo.Expression:
@@ -309,6 +336,12 @@ def data_values(st: Structure, data: StepData, x0: np.ndarray) -> dict[str, np.n
             raise ValueError(f"demand_billed has shape {billed.shape}, the model ({W},)")
         out["peak0"] = np.asarray(float(data.peak_so_far_kw))
         out["billed"] = billed.astype(float)
+    if st.move_penalty_per_kg2_s2 > 0:
+        applied = data.measurement.applied
+        out["uprev"] = (
+            np.zeros(st.n_zones) if applied is None else np.asarray(applied.flow_kg_s, float)
+        )
+        out["wprev"] = np.asarray(0.0 if applied is None else 1.0)
     return out
 
 

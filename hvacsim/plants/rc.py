@@ -44,7 +44,9 @@ class RCPlant:
         self._initial = (np.array(initial_temps_c, dtype=float), soc_initial)
         self.temps_c, self.soc = self._initial[0].copy(), soc_initial
 
-    def measurement(self, meter: Meter | None = None) -> Measurement:
+    def measurement(
+        self, meter: Meter | None = None, applied: Control | None = None
+    ) -> Measurement:
         """Read the sensors now: every node's temperature and the SOC."""
         th = self.st.thermal
         return Measurement(
@@ -52,6 +54,7 @@ class RCPlant:
             soc=self.soc,
             node_temps_c=self.temps_c.copy(),
             meter=meter,
+            applied=applied,
         )
 
     def reset(self) -> Measurement:
@@ -89,7 +92,8 @@ class RCPlant:
             if self.soc is None:
                 raise ValueError("the plant has a battery but no SOC")
             self.soc = bat.soc_next(self.soc, control.battery_power_kw, self.st.dt_h)
-        return self.measurement(meter)
+        applied = Control(np.array(control.flow_kg_s, dtype=float), control.battery_power_kw)
+        return self.measurement(meter, applied)
 
     def checkpoint(self) -> dict[str, np.ndarray]:
         """Node temperatures and SOC as arrays."""
