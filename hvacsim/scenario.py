@@ -15,7 +15,9 @@ import difflib
 import functools
 import logging
 import math
+import os
 import re
+import stat
 import zoneinfo
 from pathlib import Path
 from types import UnionType
@@ -81,6 +83,19 @@ ALIAS_EXPANSION_FLOOR = 10_000
 # the longest repr of an input that an error message quotes [characters]
 FOUND_MAX_CHARS = 200
 
+# The largest scenario or sweep file read [bytes]. A scenario holds settings, its time
+# series are in data files: the largest shipped scenario has 3.4 kB, a building of some
+# hundred nodes would have about 100 kB. PyYAML reads some 0.25 MB/s (1.2 MB in 5 s,
+# measured), so a file at the bound is read within about 8 s; anything larger, or
+# endless (/dev/zero), is refused before it is read.
+YAML_MAX_BYTES = 2 * 1024 * 1024
+
+# The deepest nesting of mappings and sequences that a YAML document may have [levels].
+# The schema nests about six levels; PyYAML builds a document's nodes recursively, one
+# Python frame per level or more, so a deep enough document (some 500 levels) ends in
+# Python's RecursionError: it is refused beyond this depth, naming the line.
+YAML_MAX_DEPTH = 100
+
 
 class YamlLoader(yaml.SafeLoader):
     """SafeLoader that reads numbers as YAML 1.2 does; see :func:`yaml_load`.
@@ -89,7 +104,30 @@ class YamlLoader(yaml.SafeLoader):
     such as 5.0e6 or 1e-3 are numbers (YAML 1.1, and so PyYAML, reads those as text and
     023 as octal 19); YAML 1.1's base-60 ``1:30`` and binary ``0b101`` are text. Booleans
     stay YAML 1.1's (``yes``/``no`` are booleans: Ipopt's options rely on it).
+
+    A document that nests mappings and sequences deeper than :data:`YAML_MAX_DEPTH` is
+    refused as it is read (a ScenarioError naming the line), before PyYAML's recursive
+    composer runs out of Python's stack.
     """
+
+    _depth = 0  # the mappings and sequences open at the node being composed
+
+    def compose_node(self, parent: yaml.Node | None, index: Any) -> yaml.Node | None:
+        """Compose one node (PyYAML's ``Composer.compose_node``), bounding the nesting."""
+        if not self.check_event(yaml.MappingStartEvent, yaml.SequenceStartEvent):
+            return super().compose_node(parent, index)
+        if self._depth >= YAML_MAX_DEPTH:
+            line = self.peek_event().start_mark.line + 1
+            raise ScenarioError(
+                f"mappings and sequences nest deeper than {YAML_MAX_DEPTH} levels at line "
+                f"{line}; expected at most {YAML_MAX_DEPTH} (a scenario nests about six)",
+                line=line,
+            )
+        self._depth += 1
+        try:
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
 
 def _number_resolvers(base: dict[str, list], *, keep_yaml11: bool) -> dict[str, list]:
@@ -264,7 +302,8 @@ def yaml_load(text: str) -> Any:
     Numbers are read as YAML 1.2 reads them (:class:`YamlLoader`). Before anything is
     constructed, a mapping that holds a key twice is refused, and so are aliases that
     refer to themselves or expand the document to more than ten times its written nodes
-    (an alias bomb).
+    (an alias bomb), and mappings and sequences nested deeper than
+    :data:`YAML_MAX_DEPTH` levels.
 
     Parameters
     ----------
@@ -281,8 +320,8 @@ def yaml_load(text: str) -> Any:
     yaml.YAMLError
         If the text is no YAML.
     ScenarioError
-        For a duplicate key (naming its key path and both lines) or an alias bomb; the
-        error names no file.
+        For a duplicate key (naming its key path and both lines), an alias bomb or too
+        deep a nesting (naming the line); the error names no file.
     """
     loader = YamlLoader(text)
     try:
@@ -1422,17 +1461,76 @@ def validate_data(data: Any, *, file: str | None = None, text: str | None = None
         raise validation_error(exc, file=file, lines=lines) from None
 
 
-def read_yaml(path: str | Path) -> tuple[Any, str]:
-    """Parse a YAML file; errors name the file and the line."""
-    p = Path(path)
+def _read_bounded(p: Path) -> bytes:
+    """Return the bytes of the regular file ``p``, at most :data:`YAML_MAX_BYTES` of them.
+
+    The file is opened without blocking (a FIFO with no writer would hang a blocking
+    open) and refused unless it is a regular file: a FIFO or a device such as /dev/zero
+    never ends.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file: missing, unreadable, not a regular file, or larger than the
+        bound.
+    """
     try:
-        raw = p.read_bytes()
+        fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except FileNotFoundError:
         raise ScenarioError("file not found", file=str(p)) from None
     except IsADirectoryError:
         raise ScenarioError("expected a YAML file, found a directory", file=str(p)) from None
     except OSError as exc:
         raise ScenarioError(f"cannot read file ({exc.strerror})", file=str(p)) from None
+    try:
+        mode = os.fstat(fd).st_mode
+    except BaseException:
+        os.close(fd)
+        raise
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        kinds = [(stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO")]
+        kinds += [(stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device")]
+        kinds += [(stat.S_ISSOCK, "a socket")]
+        kind = next((name for test, name in kinds if test(mode)), "no regular file")
+        raise ScenarioError(f"expected a YAML file, found {kind}", file=str(p))
+    with os.fdopen(fd, "rb") as fh:
+        try:
+            raw = fh.read(YAML_MAX_BYTES + 1)
+        except OSError as exc:
+            raise ScenarioError(f"cannot read file ({exc.strerror})", file=str(p)) from None
+    if len(raw) > YAML_MAX_BYTES:
+        raise ScenarioError(
+            f"the file is larger than {YAML_MAX_BYTES // 1024**2} MiB, the most a scenario "
+            "file may have (its time series belong in data files: weather.csv, loads.csv, "
+            "…); expected a scenario of settings",
+            file=str(p),
+        )
+    return raw
+
+
+def read_yaml(path: str | Path) -> tuple[Any, str]:
+    """Parse a YAML file; errors name the file and the line.
+
+    Parameters
+    ----------
+    path
+        A regular file of at most :data:`YAML_MAX_BYTES` bytes of UTF-8 text.
+
+    Returns
+    -------
+    tuple
+        The document's data and its text.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file (and the line where known): not a regular file (a FIFO, a
+        device), too large, binary, no YAML, a duplicate key, an alias bomb, nesting
+        deeper than :data:`YAML_MAX_DEPTH`, or empty.
+    """
+    p = Path(path)
+    raw = _read_bounded(p)
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
@@ -1443,7 +1541,7 @@ def read_yaml(path: str | Path) -> tuple[Any, str]:
         raise ScenarioError("expected a YAML text file, found binary data", file=str(p))
     try:
         data = yaml_load(text)
-    except ScenarioError as exc:  # a duplicate key or an alias bomb
+    except ScenarioError as exc:  # a duplicate key, an alias bomb, too deep a nesting
         raise ScenarioError(exc.message, file=str(p), key=exc.key, line=exc.line) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)

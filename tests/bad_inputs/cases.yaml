@@ -363,3 +363,6 @@
 - file: forecast-ar1-phi-above-one.yaml
   fragment: 'less than or equal to 1'
   key: 'forecast_error.outdoor_temp_c.phi'
+- file: yaml-deep-nesting.yaml
+  fragment: 'nest deeper than 100 levels at line 6'
+  key: null
