@@ -58,6 +58,7 @@ _CONTAINERS = (dict, list, tuple, set, frozenset)  # origins of generic containe
 _INT_TAG = "tag:yaml.org,2002:int"
 _FLOAT_TAG = "tag:yaml.org,2002:float"
 _MERGE_TAG = "tag:yaml.org,2002:merge"
+_TIMESTAMP_TAG = "tag:yaml.org,2002:timestamp"
 _NUMBER_START = "-+0123456789."
 
 # The YAML 1.2 core schema's numbers (yaml.org/spec/1.2.2, 10.3.2), digits grouped by '_'
@@ -165,6 +166,21 @@ def _construct_int(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> int:
 
 
 YamlLoader.add_constructor(_INT_TAG, _construct_int)
+
+
+def _construct_timestamp(loader: yaml.SafeLoader, node: yaml.ScalarNode) -> Any:
+    """Return the date or datetime of a YAML timestamp; its text if it is no date.
+
+    A plain ``2026-13-01`` matches YAML 1.1's timestamp pattern, whose constructor then
+    raises ValueError (month 13): read as text, the key that holds it reports it.
+    """
+    try:
+        return yaml.constructor.SafeConstructor.construct_yaml_timestamp(loader, node)
+    except (ValueError, OverflowError):
+        return loader.construct_scalar(node)
+
+
+YamlLoader.add_constructor(_TIMESTAMP_TAG, _construct_timestamp)
 
 
 class YamlDumper(yaml.SafeDumper):
@@ -378,7 +394,35 @@ def parse_duration(text: str) -> pd.Timedelta:
     return td
 
 
+def _why_no_date(text: Any) -> str:
+    """Return ``' (month must be in 1..12)'``, say, for text shaped as a date that is none."""
+    if not isinstance(text, str) or not re.match(r"^\s*\d{4}-\d{1,2}-\d{1,2}", text):
+        return ""
+    try:
+        _dt.datetime.fromisoformat(text.strip())
+    except ValueError as exc:
+        reason = str(exc)
+        return "" if reason.startswith("Invalid isoformat") else f" ({reason})"
+    return ""
+
+
 # --------------------------------------------------------------------------- time
+# The years a run may span, its last prediction window included. Before 1900 most time
+# zones kept local mean time (UTC offsets such as -07:52:58 in America/Los_Angeles until
+# 1883-11-18), which trace.csv's ISO 8601 times cannot carry; and the end is far beyond
+# any weather or tariff data, well inside what Python's datetime (to 9999-12-31) and the
+# figures' time axes (a margin beyond the last step) handle.
+FIRST_YEAR = 1900
+LAST_YEAR = 2999
+
+# The longest prediction window [steps]: 30 days of 15-minute steps. The NLP grows with
+# the window (linear in W, README's scaling): 2880 steps of one room take some 17 s and
+# 0.5 GB per step (measured: 672 steps 2.5 s), and 3650 days, which validated before,
+# would take hours per step. A shrinking window is the rest of the run, so it bounds the
+# run's steps instead.
+MAX_WINDOW_STEPS = 2880
+
+
 class TimeConfig(_Model):
     """Simulated period. Times are local wall-clock times in ``timezone``."""
 
@@ -416,9 +460,11 @@ class TimeConfig(_Model):
     def _start(cls, v: str) -> str:
         try:
             ts = pd.Timestamp(v)
-        except (ValueError, TypeError):
+            if pd.isna(ts):
+                raise ValueError
+        except (ValueError, TypeError, OverflowError):
             raise ValueError(
-                f"expected a local time 'YYYY-MM-DD HH:MM', found {_short(v)}"
+                f"expected a local time 'YYYY-MM-DD HH:MM', found {_short(v)}{_why_no_date(v)}"
             ) from None
         if ts.tzinfo is not None:
             raise ValueError(
@@ -436,17 +482,107 @@ class TimeConfig(_Model):
             )
         if pd.Timedelta("1D") % step != pd.Timedelta(0):
             raise KeyedError("step", f"step {self.step} does not divide a day")
+        self.check_years(self.n_steps, "duration", f"the run ({self.duration})")
         try:
             pd.Timestamp(self.start).tz_localize(
                 self.timezone, ambiguous="raise", nonexistent="raise"
             )
-        except Exception:  # pytz/zoneinfo raise different classes for DST gaps and folds
+        except (ValueError, OverflowError, NotImplementedError):
+            # pandas raises different classes for DST gaps and folds
             raise KeyedError(
                 "start",
                 f"start {self.start} is ambiguous or does not exist in {self.timezone} "
                 "(daylight-saving change); pick another start time",
             ) from None
         return self
+
+    def check_years(self, steps: int, key: str, what: str, start_key: str = "start") -> None:
+        """Refuse a period of ``steps`` steps from the start outside the supported years.
+
+        Parameters
+        ----------
+        steps
+            The steps from the start that the period holds (the run's, or the run's and
+            its last window's).
+        key
+            The key at fault if the period ends too late, e.g. ``duration``; keys are
+            relative to the model being validated.
+        what
+            What the period is, for the message.
+        start_key
+            The key of the start (``start`` in :class:`TimeConfig`, ``time.start`` in
+            :class:`Scenario`).
+
+        Raises
+        ------
+        KeyedError
+            At ``start_key`` if the start lies outside :data:`FIRST_YEAR` …
+            :data:`LAST_YEAR`, at ``key`` if the period ends after :data:`LAST_YEAR`.
+        """
+        t0 = pd.Timestamp(self.start)
+        span = f"the years {FIRST_YEAR} to {LAST_YEAR} that a run may span"
+        if t0.year < FIRST_YEAR:
+            raise KeyedError(
+                start_key,
+                f"start {self.start} lies before {span} (before {FIRST_YEAR} most time zones "
+                "kept local mean time, whose UTC offsets are no whole minutes); expected a "
+                f"start in {FIRST_YEAR} … {LAST_YEAR}",
+            )
+        if t0.year > LAST_YEAR:
+            raise KeyedError(
+                start_key,
+                f"start {self.start} lies after {span} (beyond any weather or tariff data, "
+                "and near the end of what Python's dates hold); expected a start in "
+                f"{FIRST_YEAR} … {LAST_YEAR}",
+            )
+        end = t0 + steps * self.step_td
+        last = pd.Timestamp(f"{LAST_YEAR}-12-31")  # a day's margin for the zone's offset
+        if end > last:
+            raise KeyedError(
+                key,
+                f"{what} from {self.start} ends on {end:%Y-%m-%d %H:%M}; expected it to end "
+                f"by {last:%Y-%m-%d %H:%M}, within {span} (a day short of its end, whatever "
+                "the time zone)",
+            )
+
+    def check_offsets(self, steps: int, start_key: str = "start") -> None:
+        """Refuse a period whose local times are off UTC by no whole number of minutes.
+
+        Local mean time (America/Los_Angeles until 1883-11-18: UTC-07:52:58; Europe/
+        Amsterdam until 1937) cannot be written as trace.csv's ISO 8601 times. The offset
+        is checked at the start, once a day and at the end of the period (offsets change
+        at a zone's transitions, months or years apart).
+
+        Parameters
+        ----------
+        steps
+            The steps from the start that the period holds.
+        start_key
+            The key of the start, as in :meth:`check_years`.
+
+        Raises
+        ------
+        KeyedError
+            At ``start_key``, naming the first such local time and its offset.
+        """
+        t0 = pd.Timestamp(self.start).tz_localize(self.timezone).tz_convert("UTC")
+        end = t0 + steps * self.step_td
+        utc = pd.DatetimeIndex(pd.date_range(t0, end, freq="1D").append(pd.DatetimeIndex([end])))
+        local = utc.tz_convert(self.timezone)
+        offsets = local.tz_localize(None) - utc.tz_localize(None)
+        off_minute = (offsets % pd.Timedelta("1min")) != pd.Timedelta(0)
+        if off_minute.any():
+            i = int(off_minute.argmax())
+            seconds = int(offsets[i].total_seconds())
+            sign, seconds = ("-" if seconds < 0 else "+"), abs(seconds)
+            offset = f"{sign}{seconds // 3600:02d}:{seconds // 60 % 60:02d}:{seconds % 60:02d}"
+            raise KeyedError(
+                start_key,
+                f"{self.timezone} is UTC{offset} at {local[i]:%Y-%m-%d %H:%M} (an offset "
+                "of seconds, as local mean time before the zone adopted standard time): "
+                "trace.csv's ISO 8601 times need UTC offsets of whole minutes; expected a "
+                "later start, or time.timezone UTC",
+            )
 
     @property
     def step_td(self) -> pd.Timedelta:
@@ -1094,6 +1230,29 @@ class Scenario(_Model):
                 "controller.horizon",
                 f"controller.horizon ({self.controller.horizon}) is not a whole number of steps",
             )
+        t, w = self.time, self.horizon_steps
+        if self.controller.horizon_mode == "shrinking":
+            if t.n_steps > MAX_WINDOW_STEPS:
+                raise KeyedError(
+                    "time.duration",
+                    f"with controller.horizon_mode 'shrinking' the first window is the whole "
+                    f"run, {t.n_steps} steps of {t.step}; expected at most {MAX_WINDOW_STEPS} "
+                    "steps (the NLP grows with its window), or horizon_mode 'receding'",
+                )
+            span, what = t.n_steps + 1, f"the run ({t.duration})"
+        else:
+            if w > MAX_WINDOW_STEPS:
+                raise KeyedError(
+                    "controller.horizon",
+                    f"controller.horizon ({self.controller.horizon}) is {w} steps of "
+                    f"{t.step}; expected at most {MAX_WINDOW_STEPS} steps "
+                    f"({MAX_WINDOW_STEPS * step / pd.Timedelta('1D'):g} days of {t.step}): "
+                    "the NLP grows with its window, some 17 s and 0.5 GB per step at the bound",
+                )
+            span = t.n_steps + w
+            what = f"the run ({t.duration}) with its last window ({self.controller.horizon})"
+        t.check_years(span, "controller.horizon", what, start_key="time.start")
+        t.check_offsets(span, start_key="time.start")
         return self
 
     @model_validator(mode="after")

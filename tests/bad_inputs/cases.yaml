@@ -366,3 +366,24 @@
 - file: yaml-deep-nesting.yaml
   fragment: 'nest deeper than 100 levels at line 6'
   key: null
+- file: time-start-before-1900.yaml
+  fragment: "lies before the years 1900 to 2999"
+  key: 'time.start'
+- file: time-start-year-9999.yaml
+  fragment: "lies after the years 1900 to 2999"
+  key: 'time.start'
+- file: time-local-mean-time.yaml
+  fragment: "Europe/Amsterdam is UTC+01:19:32 at 1930-07-15 15:00"
+  key: 'time.start'
+- file: time-window-ends-after-2999.yaml
+  fragment: "ends on 2999-12-31 02:00; expected it to end by 2999-12-31 00:00"
+  key: 'controller.horizon'
+- file: time-start-invalid-date-unquoted.yaml
+  fragment: "found '2026-13-01' (month must be in 1..12)"
+  key: 'time.start'
+- file: horizon-3650-days.yaml
+  fragment: "controller.horizon (3650d) is 350400 steps of 15min; expected at most 2880 steps"
+  key: 'controller.horizon'
+- file: horizon-shrinking-over-a-long-run.yaml
+  fragment: "the first window is the whole run, 5760 steps of 15min; expected at most 2880 steps"
+  key: 'time.duration'
