@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import logging
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -12,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.checks import scenario_warnings
-from hvacsim.errors import ScenarioError
+from hvacsim.errors import HvacsimError, ScenarioError
 from hvacsim.io import results
 from hvacsim.kpis import bill_kpis, compute_kpis
 from hvacsim.report import REPORT, write_report
@@ -103,12 +105,81 @@ class RunResult:
     kpis: dict[str, Any]
 
 
+class _RunLog(logging.FileHandler):
+    """run.log's handler: a record it cannot write (a full disk) is left out silently.
+
+    logging's default prints a traceback on stderr for each such record; the run's next
+    write into its folder fails too, and :func:`_writing` reports that once, clearly.
+    """
+
+    def handleError(self, record: logging.LogRecord) -> None:  # noqa: N802 - logging's name
+        """Leave the record out (see the class)."""
+
+
 def _file_logger(path: Path, append: bool = False) -> logging.Handler:
     """Return a handler that writes hvacsim's log records of INFO and up to ``path``."""
-    handler = logging.FileHandler(path, mode="a" if append else "w", encoding="utf-8")
+    handler = _RunLog(path, mode="a" if append else "w", encoding="utf-8")
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     handler.setLevel(logging.INFO)
     return handler
+
+
+# the errors of a file system that cannot take more: the run's files so far are kept
+_FULL = (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC), errno.EFBIG)
+
+
+def output_error(out: Path, exc: OSError) -> ScenarioError:
+    """Return the error of a run whose folder ``out`` could not be made or written.
+
+    Parameters
+    ----------
+    out
+        The run's folder (``--out`` or results/<name>).
+    exc
+        What the operating system said.
+
+    Returns
+    -------
+    ScenarioError
+        Naming the file (or folder) that could not be written and why, and what the
+        user can do: free space and resume (the folder keeps every complete step), or
+        pick another folder.
+    """
+    where = exc.filename if exc.filename is not None else out
+    reason = exc.strerror or str(exc)
+    if exc.errno in _FULL:
+        if (out / results.KPIS).exists():
+            then = (
+                f"free space, then draw the figures and the report with `hvacsim plot {out}` "
+                f"and `hvacsim report {out}`"
+            )
+        elif (out / results.CHECKPOINT).exists():
+            then = f"free space, then continue the run with `hvacsim run --resume {out}`"
+        else:
+            then = "free space and run it again (--force), or pick another folder with --out"
+        return ScenarioError(f"cannot write the run's files ({reason}); {then}", file=str(where))
+    return ScenarioError(
+        f"cannot write the run's files ({reason}); expected a folder that hvacsim can make "
+        "and write: pick another one with --out",
+        file=str(where),
+    )
+
+
+@contextlib.contextmanager
+def _writing(out: Path) -> Iterator[None]:
+    """Report an OSError raised while the folder ``out`` is made or written as a ScenarioError.
+
+    Raises
+    ------
+    ScenarioError
+        From :func:`output_error`.
+    """
+    try:
+        yield
+    except HvacsimError:
+        raise
+    except OSError as exc:
+        raise output_error(out, exc) from None
 
 
 def run_scenario(
@@ -158,6 +229,9 @@ def run_scenario(
     OutputExistsError
         If ``out_dir`` holds an earlier run and ``force`` is not set, or another process
         is writing it (the message names its PID).
+    ScenarioError
+        Also if ``out_dir`` cannot be made or written (read-only, full, a path through a
+        file): naming the file and why (:func:`output_error`).
     """
     out = Path(out_dir)
     if resume:
@@ -166,7 +240,7 @@ def run_scenario(
     # solver) does so before any output folder is made
     loop = ClosedLoop(scenario)
     inputs = _input_sha256(scenario)  # of the files the loop has just read
-    with results.FolderLock(out):  # before anything in the folder is touched
+    with _writing(out), results.FolderLock(out):  # before anything in the folder is touched
         out = results.prepare_out_dir(out, force)
         (out / REPORT).unlink(missing_ok=True)  # hvacsim's own: an earlier run's report
         results.write_inputs(out, inputs)
@@ -184,7 +258,7 @@ def _resume(
     from hvacsim.scenario import load_scenario
 
     results.check_resumable(out)  # its message for a folder that does not exist
-    with results.FolderLock(out, create=False):
+    with _writing(out), results.FolderLock(out, create=False):
         results.check_resumable(out)  # again: the holder before may have finished it
         if scenario is None:
             scenario = load_scenario(out / results.RESOLVED)
@@ -448,5 +522,19 @@ def resume_run(out_dir: Path, *, plots: bool = True, on_step=None) -> RunResult:
 
 
 def default_out_dir(scenario: Scenario) -> Path:
-    """Return the folder a run writes to unless told otherwise: results/<name>."""
-    return Path("results") / scenario.name
+    """Return the folder a run writes to unless told otherwise: results/<name>.
+
+    Raises
+    ------
+    ScenarioError
+        If the name would make a folder outside results/ (validation refuses such a
+        name; a scenario made without validation is checked here again).
+    """
+    out = Path("results") / scenario.name
+    if out.parent != Path("results") or scenario.name in ("", ".", ".."):
+        raise ScenarioError(
+            f"name {scenario.name!r} would write outside results/; expected a folder name "
+            "without '/', '.' or '..'",
+            key="name",
+        )
+    return out

@@ -1216,6 +1216,18 @@ class Scenario(_Model):
     controller: ControllerConfig = Field(default_factory=ControllerConfig)
     plant: PlantConfig = Field(default_factory=PlantConfig)
 
+    @field_validator("name")
+    @classmethod
+    def _name(cls, v: str) -> str:
+        """Refuse a name that would put results/<name> outside results/."""
+        if v.strip() in ("", ".", "..") or any(c in v for c in "/\\\x00"):
+            raise ValueError(
+                "expected a name for the output folder results/<name>: not empty, '.' or "
+                "'..', without '/', '\\' or NUL (a run writes nothing outside results/ "
+                f"unless told --out); found {_short(v)}"
+            )
+        return v
+
     @model_validator(mode="after")
     def _horizon(self) -> Scenario:
         h, step = parse_duration(self.controller.horizon), self.time.step_td

@@ -103,7 +103,10 @@ class FolderLock:
         if self._fd is not None:
             raise RuntimeError(f"{self.path} is already held by this lock")
         if self.folder.exists() and not self.folder.is_dir():
-            raise OutputExistsError(f"{self.folder} exists and is not a folder")
+            raise OutputExistsError(
+                f"{self.folder} exists and is not a folder; expected a folder for the "
+                f"{self.what}'s files (--out)"
+            )
         if self.create:
             self.folder.mkdir(parents=True, exist_ok=True)
         elif not self.folder.is_dir():
@@ -250,7 +253,9 @@ def claim_out_dir(
             "overwrite it or --out to pick another folder"
         )
     if path.exists() and not path.is_dir():
-        raise OutputExistsError(f"{path} exists and is not a folder")
+        raise OutputExistsError(
+            f"{path} exists and is not a folder; expected a folder for {holds}'s files (--out)"
+        )
     path.mkdir(parents=True, exist_ok=True)
 
 

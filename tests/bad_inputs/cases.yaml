@@ -387,3 +387,9 @@
 - file: horizon-shrinking-over-a-long-run.yaml
   fragment: "the first window is the whole run, 5760 steps of 15min; expected at most 2880 steps"
   key: 'time.duration'
+- file: name-parent-folder.yaml
+  fragment: "found '../outside'"
+  key: 'name'
+- file: name-absolute-path.yaml
+  fragment: "found '/tmp/hvacsim-bad-input-name'"
+  key: 'name'
