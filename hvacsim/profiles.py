@@ -98,14 +98,6 @@ def profile_length(scenario: Scenario) -> int:
     return n + scenario.horizon_steps
 
 
-def _columns_of(path: str) -> list[str]:
-    """Return the header of a CSV file ([] if unreadable: read_csv_series then says why)."""
-    try:
-        return [c.strip() for c in pd.read_csv(path, nrows=0).columns]
-    except Exception:
-        return []
-
-
 def _blend(fraction: np.ndarray, occupied: float, unoccupied: float) -> np.ndarray:
     """Return unoccupied + fraction · (occupied − unoccupied), exact at fractions 0 and 1."""
     mixed = unoccupied + fraction * (occupied - unoccupied)
@@ -132,17 +124,16 @@ def _weather(
         return data.reindex(index), location
     csv = w.csv
     assert csv is not None  # the schema gives exactly one of builtin, epw and csv
-    header = _columns_of(csv)
-    optional = [c for c in WEATHER_OPTIONAL if c in header]
+    data = read_csv_series(
+        csv, ["outdoor_temp_c", "solar_w_m2"], index[:-1], step, "weather.csv", WEATHER_OPTIONAL
+    )
+    optional = [c for c in WEATHER_OPTIONAL if c in data.columns]
     if ("dni_w_m2" in optional) != ("dhi_w_m2" in optional):
         raise DataError(
             "give both dni_w_m2 and dhi_w_m2 (irradiance components), or neither",
             file=csv,
             key="weather.csv",
         )
-    data = read_csv_series(
-        csv, ["outdoor_temp_c", "solar_w_m2", *optional], index[:-1], step, "weather.csv"
-    )
     for col in ("solar_w_m2", *optional):
         _non_negative(data[col], csv, "weather.csv", col)
     return data.reindex(index), None

@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import io
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -40,6 +41,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import DataError
+from hvacsim.io.timeseries import read_regular_file
 
 HOUR = pd.Timedelta("1h")
 HEADER_LINES = 8
@@ -177,22 +179,15 @@ def read_epw_file(
     Raises
     ------
     DataError
-        If the file is missing, not text, or not a well-formed EPW file.
+        If the file is missing, not a regular file (a directory, a FIFO, a device: refused
+        without blocking), not text, or not a well-formed EPW file.
     """
     from pvlib.iotools import read_epw
 
     def fail(msg: str) -> DataError:
         return DataError(msg, file=path, key=key)
 
-    p = Path(path)
-    try:
-        raw = p.read_bytes()
-    except FileNotFoundError:
-        raise fail("file not found") from None
-    except IsADirectoryError:
-        raise fail("expected an EPW file, found a directory") from None
-    except OSError as exc:
-        raise fail(f"cannot read file ({exc.strerror})") from None
+    raw = read_regular_file(path, key, "an EPW file")  # refuses a directory, a FIFO, a device
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
@@ -234,7 +229,7 @@ def read_epw_file(
         if n != len(EPW_FIELDS):
             raise fail(f"line {i}: {n} fields, expected the EPW's {len(EPW_FIELDS)}")
     try:
-        data, meta = read_epw(str(p), coerce_year=coerce_year)
+        data, meta = read_epw(io.StringIO(text), coerce_year=coerce_year)
     except Exception as exc:  # pvlib raises several kinds for malformed records
         raise fail(f"not a readable EPW file ({type(exc).__name__}: {exc})") from None
     location = EpwLocation(

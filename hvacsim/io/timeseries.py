@@ -6,11 +6,18 @@ Rules: the samples must be sorted, unique, evenly spaced, every value a finite n
 (no empty cell, NaN or infinity), with a spacing that divides the step. Powers,
 irradiance and prices are averaged over each step [t, t + τ); temperatures are taken at
 the step's start (linear interpolation between samples).
+
+A data file must be a regular file: a directory, a FIFO or a device is refused before
+anything is read from it (a FIFO is opened without blocking).
 """
 
 from __future__ import annotations
 
+import io
+import os
 import re
+import stat
+from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
@@ -20,16 +27,94 @@ from hvacsim.errors import DataError
 _OFFSET = re.compile(r"(?:Z|[+-]\d\d:?\d\d)$")
 INTERPOLATED = ("outdoor_temp_c",)
 
+_KINDS = (
+    (stat.S_ISDIR, "a directory"),
+    (stat.S_ISFIFO, "a FIFO (named pipe)"),
+    (stat.S_ISCHR, "a character device"),
+    (stat.S_ISBLK, "a block device"),
+    (stat.S_ISSOCK, "a socket"),
+)
+
+
+def _kind_of(mode: int) -> str:
+    """Name the kind of a file that is not a regular file."""
+    for test, name in _KINDS:
+        if test(mode):
+            return name
+    return "not a regular file"
+
+
+def read_regular_file(path: str, key: str, what: str = "a CSV file") -> bytes:
+    """Return the bytes of the data file ``path``, refusing anything but a regular file.
+
+    The file is opened without blocking and its type checked on the open descriptor, so
+    a FIFO with no writer (or a device such as /dev/zero) is refused at once instead of
+    hanging or filling the memory; a symbolic link to a regular file is read.
+
+    Parameters
+    ----------
+    path
+        The data file.
+    key
+        The scenario key that names it (for messages).
+    what
+        The file expected, for messages ("a CSV file", "an EPW file").
+
+    Returns
+    -------
+    bytes
+        The file's contents.
+
+    Raises
+    ------
+    DataError
+        If the file does not exist, cannot be opened or is not a regular file.
+    """
+
+    def fail(msg: str) -> DataError:
+        return DataError(msg, file=path, key=key)
+
+    try:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    except FileNotFoundError:
+        raise fail("file not found") from None
+    except OSError as exc:  # e.g. a socket (ENXIO), no permission
+        try:
+            mode = os.stat(path).st_mode
+        except OSError:
+            mode = stat.S_IFREG
+        if not stat.S_ISREG(mode):
+            raise fail(f"expected {what}, found {_kind_of(mode)}") from None
+        raise fail(f"cannot read file ({exc.strerror})") from None
+    try:
+        mode = os.fstat(fd).st_mode
+    except BaseException:
+        os.close(fd)
+        raise
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        raise fail(f"expected {what}, found {_kind_of(mode)}")
+    with os.fdopen(fd, "rb") as fh:
+        try:
+            return fh.read()
+        except OSError as exc:
+            raise fail(f"cannot read file ({exc.strerror})") from None
+
 
 def read_csv_series(
-    path: str, columns: list[str], index: pd.DatetimeIndex, step: pd.Timedelta, key: str
+    path: str,
+    columns: list[str],
+    index: pd.DatetimeIndex,
+    step: pd.Timedelta,
+    key: str,
+    optional: Sequence[str] = (),
 ) -> pd.DataFrame:
     """Read ``columns`` of a CSV file onto the step start times ``index``.
 
     Parameters
     ----------
     path
-        The CSV file.
+        The CSV file (a regular file).
     columns
         The required columns, named as in trace.csv (units in the names).
     index
@@ -38,12 +123,15 @@ def read_csv_series(
         The step τ.
     key
         The scenario key that names the file (for messages).
+    optional
+        Columns read as well where the file has them.
 
     Returns
     -------
     pandas.DataFrame
-        One row per step of ``index``: temperatures at the step's start, the other
-        columns averaged over the step.
+        One row per step of ``index``, a column for each required column and each
+        optional one the file has: temperatures at the step's start, the other columns
+        averaged over the step.
 
     Raises
     ------
@@ -55,15 +143,16 @@ def read_csv_series(
     def fail(msg: str) -> DataError:
         return DataError(msg, file=path, key=key)
 
+    raw = read_regular_file(path, key)
     try:
-        df = pd.read_csv(path, dtype={"time": str})
-    except FileNotFoundError:
-        raise fail("file not found") from None
+        df = pd.read_csv(io.BytesIO(raw), dtype={"time": str})
     except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as exc:
         raise fail(f"expected a CSV file with a header row ({type(exc).__name__})") from None
+    df.columns = [str(c).strip() for c in df.columns]  # "time, solar_w_m2" names solar_w_m2
     missing = [c for c in ["time", *columns] if c not in df.columns]
     if missing:
         raise fail(f"missing column(s) {missing}; found {list(df.columns)}")
+    columns = [*columns, *(c for c in optional if c in df.columns and c not in columns)]
     if df.empty:
         raise fail("the file has a header but no rows")
     times = df["time"].astype(str).str.strip()

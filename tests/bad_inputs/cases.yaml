@@ -186,6 +186,12 @@
 - file: csv-spacing-not-dividing-step.yaml
   fragment: 'does not divide the step'
   key: 'weather.csv'
+- file: csv-is-a-directory.yaml
+  fragment: 'expected a CSV file, found a directory'
+  key: 'weather.csv'
+- file: csv-character-device.yaml
+  fragment: 'expected a CSV file, found a character device'
+  key: 'weather.csv'
 - file: csv-too-short.yaml
   fragment: 'the run with its prediction window needs'
   key: 'weather.csv'

@@ -286,3 +286,34 @@ def test_coerce_year_uses_the_run_year(tmp_path):
     sc.write_text(text.replace("coerce_year: true", "coerce_year: false"))
     r = CliRunner().invoke(app, ["validate", str(sc)])
     assert r.exit_code == 2 and "1999" in r.output
+
+
+# ------------------------------------------------------ typical years, units, file types
+def test_an_epw_directory_or_fifo_is_refused_without_blocking(tmp_path):
+    import os
+    import threading
+
+    folder = tmp_path / "site.epw"
+    folder.mkdir()
+    expect(folder, "expected an EPW file, found a directory")
+    fifo = tmp_path / "pipe.epw"
+    os.mkfifo(fifo)
+    outcome: list[BaseException | None] = []
+
+    def target() -> None:
+        try:
+            read_epw_steps(str(fifo), steps("2026-03-01 01:00", 4, "15min", "UTC"), Q)
+            outcome.append(None)
+        except BaseException as exc:  # noqa: BLE001 - handed to the test
+            outcome.append(exc)
+
+    thread = threading.Thread(target=target, daemon=True)
+    thread.start()
+    thread.join(10.0)
+    if thread.is_alive():
+        os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))  # unblock the reader
+        thread.join(10.0)
+        pytest.fail("reading an EPW FIFO blocked")
+    err = outcome[0]
+    assert isinstance(err, DataError) and err.key == "weather.epw", err
+    assert "expected an EPW file, found a FIFO" in str(err) and str(fifo) in str(err)

@@ -41,10 +41,9 @@ def write(tmp_path: Path, name: str, lines: list[str]) -> Path:
     return p
 
 
-def read(path: Path, columns=COLS, index=None, step=STEP):
-    return read_csv_series(
-        str(path), list(columns), run_index() if index is None else index, step, KEY
-    )
+def read(path: Path, columns=COLS, index=None, step=STEP, optional=()):
+    index = run_index() if index is None else index
+    return read_csv_series(str(path), list(columns), index, step, KEY, optional)
 
 
 def expect_error(path: Path, *fragments: str, columns=COLS, index=None) -> DataError:
@@ -125,6 +124,16 @@ def test_no_user_warning(tmp_path):
         warnings.simplefilter("always")
         read(p, ["outdoor_temp_c"])
     assert [str(w.message) for w in caught if issubclass(w.category, UserWarning)] == []
+
+
+def test_spaces_around_header_names_are_ignored(tmp_path):
+    # an optional column written " dni_w_m2" is read, not silently left out
+    times = sample_times(13)
+    lines = ["time, outdoor_temp_c, solar_w_m2, dni_w_m2"]
+    lines += [f"{t.isoformat()},20,{k},{2 * k}" for k, t in enumerate(times)]
+    out = read(write(tmp_path, "w.csv", lines), optional=["dni_w_m2", "dhi_w_m2"])
+    assert list(out.columns) == ["outdoor_temp_c", "solar_w_m2", "dni_w_m2"]
+    assert_allclose(out["dni_w_m2"], [2.0, 8.0, 14.0, 20.0], rtol=0, atol=1e-12)
 
 
 # ------------------------------------------------------------------------ errors
@@ -223,3 +232,53 @@ def test_zero_bytes(tmp_path):
 
 def test_file_not_found(tmp_path):
     expect_error(tmp_path / "absent.csv", "file not found")
+
+
+# ------------------------------------------------------------ files that are not regular files
+def test_a_directory_is_refused(tmp_path):
+    folder = tmp_path / "weather.csv"
+    folder.mkdir()
+    expect_error(folder, "expected a CSV file, found a directory")
+
+
+def _read_in_thread(path: Path) -> BaseException | None:
+    """Read ``path`` in a thread; fail (and unblock it) if the read has not ended in 10 s."""
+    import os
+    import threading
+
+    outcome: list[BaseException | None] = []
+
+    def target() -> None:
+        try:
+            read(path)
+            outcome.append(None)
+        except BaseException as exc:  # noqa: BLE001 - handed to the test
+            outcome.append(exc)
+
+    thread = threading.Thread(target=target, daemon=True)
+    thread.start()
+    thread.join(10.0)
+    if thread.is_alive():
+        # a writer that opens and closes the FIFO lets the blocked open return
+        fd = os.open(path, os.O_WRONLY | os.O_NONBLOCK)
+        os.close(fd)
+        thread.join(10.0)
+        pytest.fail(f"reading the FIFO {path} blocked")
+    return outcome[0]
+
+
+def test_a_fifo_is_refused_without_blocking(tmp_path):
+    import os
+
+    fifo = tmp_path / "prices.csv"
+    os.mkfifo(fifo)
+    err = _read_in_thread(fifo)
+    assert isinstance(err, DataError), err
+    assert err.file == str(fifo) and err.key == KEY
+    assert "expected a CSV file, found a FIFO" in str(err)
+
+
+def test_a_character_device_is_refused():
+    # /dev/zero never ends: read as a file it would fill the memory
+    err = expect_error(Path("/dev/zero"), "expected a CSV file, found a character device")
+    assert err.file == "/dev/zero"
