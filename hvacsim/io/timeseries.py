@@ -3,9 +3,17 @@
 A file has a ``time`` column of time-zone-aware ISO timestamps (e.g.
 ``2026-07-15T00:00-07:00``) and one column per quantity, named as in trace.csv.
 Rules: the samples must be sorted, unique, evenly spaced, every value a finite number
-(no empty cell, NaN or infinity), with a spacing that divides the step. Powers,
-irradiance and prices are averaged over each step [t, t + τ); temperatures are taken at
-the step's start (linear interpolation between samples).
+(no empty cell, NaN or infinity). The spacing need not be related to the step, nor the
+samples lined up with the steps' starts:
+
+- a temperature (:data:`INTERPOLATED`) is a value *at* its sample's time; a step takes
+  the straight line between the samples either side of the step's start, at its start;
+- every other quantity (powers, irradiance, prices, gains, occupied fraction, wind
+  speed) is *held*: a sample is the mean over the interval [t, t + spacing) that starts
+  at its time, and a step [s, s + τ) takes the exact overlap-weighted mean of the
+  samples it overlaps. A step inside one sample gets that sample's value exactly;
+  5-minute samples at 15-minute steps give the mean of three; hourly prices at
+  15-minute steps are held over their hour.
 
 A data file must be a regular file: a directory, a FIFO or a device is refused before
 anything is read from it (a FIFO is opened without blocking).
@@ -42,6 +50,14 @@ def _kind_of(mode: int) -> str:
         if test(mode):
             return name
     return "not a regular file"
+
+
+def _duration(td: pd.Timedelta) -> str:
+    """Write a duration as the scenario writes steps: ``1h``, ``15min``, ``7.5s``."""
+    for unit, name in ((pd.Timedelta("1h"), "h"), (pd.Timedelta("1min"), "min")):
+        if td >= unit and td % unit == pd.Timedelta(0):
+            return f"{td // unit}{name}"
+    return f"{td.total_seconds():g}s"
 
 
 def read_regular_file(path: str, key: str, what: str = "a CSV file") -> bytes:
@@ -101,6 +117,35 @@ def read_regular_file(path: str, key: str, what: str = "a CSV file") -> bytes:
             raise fail(f"cannot read file ({exc.strerror})") from None
 
 
+def _held_means(
+    t0_ns: int,
+    spacing_ns: int,
+    values: np.ndarray,
+    starts_ns: np.ndarray,
+    step_ns: int,
+) -> np.ndarray:
+    """Return the mean over each step [s, s + τ) of samples held over [t_k, t_k + Δ).
+
+    Sample k (time t0 + kΔ) holds ``values[k]``; a step's mean is the sum of its samples'
+    values weighted by their overlap with the step (integer nanoseconds) over τ. It is
+    written v_first + Σ w_k (v_k − v_first), so that a step inside one sample, or over
+    samples of one value, gets that value exactly.
+    """
+    ends = starts_ns + step_ns
+    first = (starts_ns - t0_ns) // spacing_ns  # the sample that holds the step's start
+    last = (ends - 1 - t0_ns) // spacing_ns  # … and its last nanosecond
+    counts = last - first + 1
+    n = len(starts_ns)
+    step_of = np.repeat(np.arange(n), counts)
+    offset = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts, counts)
+    k = first[step_of] + offset
+    lo = np.maximum(starts_ns[step_of], t0_ns + k * spacing_ns)
+    hi = np.minimum(ends[step_of], t0_ns + (k + 1) * spacing_ns)
+    weight = (hi - lo) / float(step_ns)
+    ref = values[first]
+    return ref + np.bincount(step_of, weights=weight * (values[k] - ref[step_of]), minlength=n)
+
+
 def read_csv_series(
     path: str,
     columns: list[str],
@@ -130,8 +175,8 @@ def read_csv_series(
     -------
     pandas.DataFrame
         One row per step of ``index``, a column for each required column and each
-        optional one the file has: temperatures at the step's start, the other columns
-        averaged over the step.
+        optional one the file has: temperatures interpolated at the step's start, the
+        other columns the overlap-weighted means over the step of the held samples.
 
     Raises
     ------
@@ -190,31 +235,40 @@ def read_csv_series(
         if len(uneven):
             at = t[uneven[0] + 1].isoformat()
             raise fail(
-                f"uneven spacing: {spacing} at the start but not at {at} (a gap or an extra "
-                "row); fill or resample the data to an even spacing"
+                f"uneven spacing: {_duration(spacing)} at the start but not at {at} (a gap or "
+                "an extra row); fill or resample the data to an even spacing"
             )
     else:
-        spacing = step
-    if step % spacing != pd.Timedelta(0):
-        raise fail(f"sample spacing {spacing} does not divide the step {step}")
-    per_step = int(step / spacing)
-    start, end = index[0].tz_convert("UTC"), index[-1].tz_convert("UTC") + step - spacing
-    if t[0] > start or t[-1] < end:
+        spacing = step  # a single sample: taken to hold for one step
+    grid = index.tz_convert("UTC").as_unit("ns")
+    starts = grid.asi8.astype(np.int64)
+    # the sample times the steps need: the first at or before the first step's start; the
+    # last one holding the last step's end (held) or at or after its start (interpolated)
+    needs, how = [], []
+    if any(c not in INTERPOLATED for c in columns):
+        needs.append(int(starts.max()) + step.value - spacing.value)
+        how.append(f"each sample holds for the {_duration(spacing)} from its time")
+    if any(c in INTERPOLATED for c in columns):
+        needs.append(int(starts.max()))
+        how.append("temperatures are interpolated between samples")
+    last_needed = max(needs)
+    if t.asi8[0] > starts.min() or t.asi8[-1] < last_needed:
+
+        def iso(ns: int) -> str:
+            return pd.Timestamp(int(ns), tz="UTC").isoformat()
+
         raise fail(
             f"data cover {t[0].isoformat()} … {t[-1].isoformat()} (UTC) but the run with its "
-            f"prediction window needs {start.isoformat()} … {end.isoformat()}"
+            f"prediction window needs {iso(int(starts.min()))} … {iso(last_needed)} "
+            f"({'; '.join(how)})"
         )
-    values.index = t
     out = pd.DataFrame(index=index)
-    grid = index.tz_convert("UTC").as_unit("ns")
+    t0 = int(t.asi8[0])
     for col in columns:
-        series = values[col]
+        arr = values[col].to_numpy(float)
         if col in INTERPOLATED:
-            out[col] = np.interp(grid.asi8, t.asi8, series.to_numpy(float))
+            # relative to the first sample: nanoseconds since it are exact as floats
+            out[col] = np.interp((starts - t0).astype(float), (t.asi8 - t0).astype(float), arr)
         else:
-            first = np.searchsorted(t.asi8, grid.asi8)  # each step's first sample
-            if not np.array_equal(t.asi8[first], grid.asi8):
-                raise fail("samples are not aligned with the steps' start times")
-            arr = series.to_numpy(float)
-            out[col] = np.array([arr[p : p + per_step].mean() for p in first])
+            out[col] = _held_means(t0, spacing.value, arr, starts, step.value)
     return out

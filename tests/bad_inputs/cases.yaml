@@ -183,9 +183,6 @@
 - file: csv-naive-times.yaml
   fragment: 'has no UTC offset'
   key: 'weather.csv'
-- file: csv-spacing-not-dividing-step.yaml
-  fragment: 'does not divide the step'
-  key: 'weather.csv'
 - file: csv-is-a-directory.yaml
   fragment: 'expected a CSV file, found a directory'
   key: 'weather.csv'

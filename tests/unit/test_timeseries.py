@@ -191,17 +191,6 @@ def test_uneven_spacing_gap(tmp_path):
     expect_error(write(tmp_path, "w.csv", lines), "uneven spacing", "07:25:00+00:00")
 
 
-def test_spacing_that_does_not_divide_the_step(tmp_path):
-    times = sample_times(20, "7min")
-    expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "does not divide")
-
-
-def test_spacing_message_quotes_the_real_spacing(tmp_path):
-    times = sample_times(20, "7min")
-    err = expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "does not divide")
-    assert str(pd.Timedelta("7min")) in err.message
-
-
 def test_data_too_short(tmp_path):
     times = sample_times(9)  # 00:00–00:40, the run needs data to 00:55
     err = expect_error(
@@ -213,11 +202,6 @@ def test_data_too_short(tmp_path):
 def test_data_starting_too_late(tmp_path):
     times = sample_times(13, start="2026-07-15 00:05")
     expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "data cover")
-
-
-def test_powers_not_aligned_with_steps(tmp_path):
-    times = sample_times(20, start="2026-07-14 23:57:30")
-    expect_error(write(tmp_path, "w.csv", [HEADER, *weather_rows(times)]), "not aligned")
 
 
 def test_header_only(tmp_path):
@@ -232,6 +216,112 @@ def test_zero_bytes(tmp_path):
 
 def test_file_not_found(tmp_path):
     expect_error(tmp_path / "absent.csv", "file not found")
+
+
+# ------------------------------------- samples coarser than the step, or not lined up with it
+# A sample of a held quantity is the mean over the interval [t, t + spacing) that starts at
+# its time; a step's value is the overlap-weighted mean of the samples it overlaps. The
+# expected values below are the overlaps worked out by hand.
+def one_column(tmp_path: Path, column: str, times, values) -> Path:
+    rows = [f"{t.isoformat()},{v}" for t, v in zip(times, values, strict=True)]
+    lines = [f"time,{column}", *rows]
+    return write(tmp_path, f"{column}.csv", lines)
+
+
+def test_hourly_prices_are_held_over_the_quarter_hours_exactly(tmp_path):
+    # day-ahead prices for 00:00 and 01:00: each 15-minute step lies inside one hour
+    p = one_column(tmp_path, "price_per_kwh", sample_times(2, "1h"), [0.137, 0.291])
+    out = read(p, ["price_per_kwh"], index=run_index(8))
+    assert out["price_per_kwh"].tolist() == [0.137] * 4 + [0.291] * 4  # exactly, not ≈
+
+
+def test_hourly_temperatures_are_interpolated_at_the_step_starts(tmp_path):
+    # 20 °C at 00:00, 24 °C at 01:00, 22 °C at 02:00; steps start every 15 minutes
+    p = one_column(tmp_path, "outdoor_temp_c", sample_times(3, "1h"), [20.0, 24.0, 22.0])
+    out = read(p, ["outdoor_temp_c"], index=run_index(8))
+    expected = [20.0, 21.0, 22.0, 23.0, 24.0, 23.5, 23.0, 22.5]
+    assert_allclose(out["outdoor_temp_c"], expected, rtol=0, atol=1e-12)
+
+
+def test_hourly_weather_file_at_quarter_hour_steps(tmp_path):
+    # temperature interpolated, irradiance held: the weather CSV of an hourly station
+    times = sample_times(3, "1h")
+    lines = [HEADER, *[f"{t.isoformat()},{20 + 4 * k},{300 * k}" for k, t in enumerate(times)]]
+    out = read(write(tmp_path, "w.csv", lines), index=run_index(8))
+    assert out["solar_w_m2"].tolist() == [0.0] * 4 + [300.0] * 4
+    assert_allclose(out["outdoor_temp_c"], 20 + 4 * (pd.RangeIndex(8) / 4), rtol=0, atol=1e-12)
+
+
+def test_steps_straddling_two_samples_not_lined_up_with_them(tmp_path):
+    # 30-minute samples at 23:40, 00:10, 00:40, 01:10 (each holds for 30 min from its time)
+    times = sample_times(4, "30min", start="2026-07-14 23:40")
+    p = one_column(tmp_path, "load_kw", times, [1.0, 2.0, 4.0, 8.0])
+    out = read(p, ["load_kw"])
+    # [00:00, 00:15): 10 min of 1.0 (23:40–00:10), 5 min of 2.0 → (10 + 10)/15
+    # [00:15, 00:30): inside 00:10–00:40 → 2.0
+    # [00:30, 00:45): 10 min of 2.0, 5 min of 4.0 → (20 + 20)/15
+    # [00:45, 01:00): inside 00:40–01:10 → 4.0
+    got = out["load_kw"].to_numpy()
+    assert_allclose(got, [20 / 15, 2.0, 40 / 15, 4.0], rtol=1e-15, atol=0)
+    assert got[1] == 2.0 and got[3] == 4.0  # a step inside one sample: its value, exactly
+
+
+def test_spacing_that_neither_divides_nor_is_a_multiple_of_the_step(tmp_path):
+    # 7-minute samples k = 0, 1, … at 7k minutes: solar 10 k (held), temperature k² (at
+    # its time). 15-minute steps overlap three samples each:
+    # [0, 15): k=0 for 7 min, k=1 for 7, k=2 for 1     → (0·7 + 10·7 + 20·1)/15 = 90/15
+    # [15, 30): k=2 for 6, k=3 for 7, k=4 for 2        → (120 + 210 + 80)/15 = 410/15
+    # [30, 45): k=4 for 5, k=5 for 7, k=6 for 3        → (200 + 350 + 180)/15 = 730/15
+    # [45, 60): k=6 for 4, k=7 for 7, k=8 for 4        → (240 + 490 + 320)/15 = 1050/15
+    times = sample_times(10, "7min")
+    lines = [HEADER, *[f"{t.isoformat()},{k * k},{10 * k}" for k, t in enumerate(times)]]
+    out = read(write(tmp_path, "w.csv", lines))
+    assert_allclose(out["solar_w_m2"], [6.0, 410 / 15, 730 / 15, 70.0], rtol=1e-14, atol=0)
+    # temperatures at 0, 15, 30, 45 min: between samples 2 (14 min) and 3 (21 min), 4 (28)
+    # and 5 (35), 6 (42) and 7 (49)
+    expected = [0.0, 4 + 5 * 1 / 7, 16 + 9 * 2 / 7, 36 + 13 * 3 / 7]
+    assert_allclose(out["outdoor_temp_c"], expected, rtol=0, atol=1e-12)
+
+
+def test_two_hour_steps_average_half_hour_samples(tmp_path):
+    p = one_column(tmp_path, "pv_kw", sample_times(4, "30min"), [1.0, 2.0, 3.0, 6.0])
+    out = read(p, ["pv_kw"], index=run_index(1), step=pd.Timedelta("2h"))
+    assert out["pv_kw"].iloc[0] == pytest.approx(3.0, rel=1e-15)
+
+
+def test_constant_samples_give_their_value_exactly(tmp_path):
+    # 5-minute samples of 0.1 (not a binary fraction): every step mean is 0.1 exactly, so
+    # an occupied fraction of 1 stays 1 and 0 stays 0
+    p = one_column(tmp_path, "occupied", sample_times(12), [0.1] * 6 + [1] * 3 + [0] * 3)
+    out = read(p, ["occupied"])
+    assert out["occupied"].tolist() == [0.1, 0.1, 1.0, 0.0]
+
+
+def test_hourly_file_must_reach_the_last_temperature(tmp_path):
+    # held prices need the 01:00 sample only (it holds to 02:00); the temperature at the
+    # last step's start, 01:45, needs a sample at or after 01:45
+    times = sample_times(2, "1h")
+    lines = [HEADER, *[f"{t.isoformat()},20,0" for t in times]]
+    err = expect_error(write(tmp_path, "w.csv", lines), "data cover", index=run_index(8))
+    assert "08:45:00+00:00" in err.message  # 01:45 PDT in UTC
+    assert "interpolated" in err.message
+    p = one_column(tmp_path, "price_per_kwh", times, [0.1, 0.2])
+    assert read(p, ["price_per_kwh"], index=run_index(8))["price_per_kwh"].iloc[-1] == 0.2
+
+
+@pytest.mark.parametrize("fault", ["gap", "unsorted", "duplicate"])
+def test_hourly_files_with_gaps_or_disorder_stay_errors(tmp_path, fault):
+    lines = [HEADER, *weather_rows(sample_times(4, "1h"))]
+    if fault == "gap":
+        del lines[2]  # 01:00 missing
+        fragment = "uneven spacing"
+    elif fault == "unsorted":
+        lines[2], lines[3] = lines[3], lines[2]
+        fragment = "not sorted"
+    else:
+        lines.insert(2, lines[2])
+        fragment = "duplicate timestamp"
+    expect_error(write(tmp_path, "w.csv", lines), fragment, index=run_index(8))
 
 
 # ------------------------------------------------------------ files that are not regular files
