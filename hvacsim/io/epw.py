@@ -251,6 +251,14 @@ def read_epw_file(
     return data, location
 
 
+def _record_date(record: pd.Series) -> str:
+    """Name an EPW record by its own fields: ``YYYY-MM-DD hour h``."""
+    return (
+        f"{int(record['year'])}-{int(record['month']):02d}-{int(record['day']):02d} "
+        f"hour {int(record['hour'])}"
+    )
+
+
 def _cumulative_linear(t: np.ndarray, v: np.ndarray, at: np.ndarray) -> np.ndarray:
     """∫ from t[0] to ``at`` of the straight-line interpolation through (t, v)."""
     seg = np.diff(t) * (v[:-1] + v[1:]) / 2.0
@@ -301,7 +309,9 @@ def read_epw_steps(
     Raises
     ------
     DataError
-        If the file is malformed or does not cover the steps.
+        If the file is malformed, out of time order (the message suggests
+        ``weather.coerce_year: true`` where the years of the two records differ), or does
+        not cover the steps.
     """
 
     def fail(msg: str) -> DataError:
@@ -314,16 +324,30 @@ def read_epw_steps(
     if t.has_duplicates:
         raise fail(f"duplicate record for {t[t.duplicated()][0].isoformat()} (UTC)")
     gaps = np.diff(t.asi8)
+
+    def years_differ(pos: int) -> str:
+        """Name the records pos − 1 and pos and, if their years differ, what to do."""
+        a, b = (data.iloc[i] for i in (pos - 1, pos))
+        where = f" ({_record_date(a)}, then {_record_date(b)})"
+        if coerce_year is not None or int(a["year"]) == int(b["year"]):
+            return where
+        return (
+            f"{where}: a typical-year (TMY) file takes its months from different years; "
+            "set weather.coerce_year: true to read every record in the run's year"
+        )
+
     if len(gaps) and (gaps <= 0).any():
         pos = int(np.flatnonzero(gaps <= 0)[0]) + 1
-        raise fail(f"line {pos + HEADER_LINES + 1}: records are not in time order")
+        raise fail(
+            f"line {pos + HEADER_LINES + 1}: records are not in time order{years_differ(pos)}"
+        )
     uneven = np.flatnonzero(gaps != HOUR.value)
     if len(uneven):
         pos = int(uneven[0]) + 1
         raise fail(
             f"line {pos + HEADER_LINES + 1}: expected hourly records, found "
             f"{pd.Timedelta(int(gaps[uneven[0]]), unit='ns')} after the record before "
-            "(a gap or a sub-hourly file)"
+            f"(a gap or a sub-hourly file){years_differ(pos)}"
         )
     starts = index.tz_convert("UTC").as_unit("ns").asi8.astype(np.int64)
     ends = starts + step.value
@@ -353,11 +377,9 @@ def read_epw_steps(
         infinite = ~np.isfinite(values)  # NaN, inf, 1e400 or text: in no record of the file
         if infinite.any():
             i = int(np.flatnonzero(infinite)[0])
-            r = data.iloc[i]
             raise fail(
-                f"line {i + HEADER_LINES + 1} ({int(r['year'])}-{int(r['month']):02d}-"
-                f"{int(r['day']):02d} hour {int(r['hour'])}): {col} is not a finite number "
-                f"({str(data[col].iloc[i])[:40]!r})"
+                f"line {i + HEADER_LINES + 1} ({_record_date(data.iloc[i])}): {col} is not a "
+                f"finite number ({str(data[col].iloc[i])[:40]!r})"
             )
         bad = used & (values >= MISSING[col])
         if bad.any():

@@ -289,6 +289,43 @@ def test_coerce_year_uses_the_run_year(tmp_path):
 
 
 # ------------------------------------------------------ typical years, units, file types
+def months_from_two_years(tmp_path: Path, april_year: int) -> Path:
+    """A UTC file of 31 March and 1 April 2026 whose April records say ``april_year``, as a
+    typical-year (TMY) file's months come from different years."""
+    path = tiny_epw(tmp_path, [10.0 + k % 5 for k in range(48)], [0.0] * 48, "2026-03-31 00:00")
+    lines = path.read_text().splitlines()
+    for i in range(8 + 24, 8 + 48):
+        lines[i] = f"{april_year}," + lines[i].split(",", 1)[1]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@pytest.mark.parametrize(
+    ("april_year", "fragment"),
+    [(1999, "records are not in time order"), (2031, "expected hourly records")],
+)
+def test_months_from_different_years_suggest_coerce_year(tmp_path, april_year, fragment):
+    path = months_from_two_years(tmp_path, april_year)
+    hour = pd.Timedelta("1h")
+    index = steps("2026-03-31 23:00", 3, "1h", "UTC")
+    text = expect(path, "line 33", fragment, "weather.coerce_year: true", index=index, step=hour)
+    assert "2026-03-31 hour 24" in text and f"{april_year}-04-01 hour 1" in text
+    # with every record given the run's year, the file reads across the month's end.
+    # Record k is the temperature 10 + k mod 5 at (k+1):00 UTC: 12 at 23:00, 13 at 24:00,
+    # 14 at 01:00, 10 at 02:00; each hourly step's mean is the mean of its two ends
+    got, _ = read_epw_steps(str(path), index, hour, coerce_year=2026)
+    assert_allclose(got["outdoor_temp_c"], [12.5, 13.5, 12.0], rtol=0, atol=1e-12)
+
+
+def test_records_out_of_order_within_one_year_do_not_suggest_coerce_year(tmp_path):
+    path = tiny_epw(tmp_path, [10.0, 12.0, 16.0, 14.0], [0.0, 1.0, 2.0, 3.0])
+    lines = path.read_text().splitlines()
+    lines[9], lines[10] = lines[10], lines[9]
+    path.write_text("\n".join(lines) + "\n")
+    text = expect(path, "records are not in time order")
+    assert "coerce_year" not in text
+
+
 def test_an_epw_directory_or_fifo_is_refused_without_blocking(tmp_path):
     import os
     import threading
