@@ -41,7 +41,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import DataError
-from hvacsim.io.timeseries import read_regular_file
+from hvacsim.io.timeseries import kelvin_message, looks_like_kelvin, read_regular_file
 
 HOUR = pd.Timedelta("1h")
 HEADER_LINES = 8
@@ -310,8 +310,8 @@ def read_epw_steps(
     ------
     DataError
         If the file is malformed, out of time order (the message suggests
-        ``weather.coerce_year: true`` where the years of the two records differ), or does
-        not cover the steps.
+        ``weather.coerce_year: true`` where the years of the two records differ), in
+        kelvin, or does not cover the steps.
     """
 
     def fail(msg: str) -> DataError:
@@ -381,11 +381,17 @@ def read_epw_steps(
                 f"line {i + HEADER_LINES + 1} ({_record_date(data.iloc[i])}): {col} is not a "
                 f"finite number ({str(data[col].iloc[i])[:40]!r})"
             )
+        if col == "temp_air" and looks_like_kelvin(values):
+            # above the dry bulb's missing-value code 99.9, but no accident of a few records
+            raise fail(
+                f"temp_air (dry-bulb temperature): {kelvin_message(values)}; an EPW file's dry "
+                "bulb is in °C, 99.9 meaning missing (convert with °C = K − 273.15)"
+            )
         bad = used & (values >= MISSING[col])
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise fail(
-                f"line {i + HEADER_LINES + 1}: {col} is missing ({data[col].iloc[i]!r}; the "
+                f"line {i + HEADER_LINES + 1}: {col} is missing ({values[i]:g}; the "
                 f"EPW's missing-value code is {MISSING[col]}) in a record the run needs"
             )
         if col != "temp_air":

@@ -34,6 +34,8 @@ from hvacsim.errors import DataError
 
 _OFFSET = re.compile(r"(?:Z|[+-]\d\d:?\d\d)$")
 INTERPOLATED = ("outdoor_temp_c",)
+# an outdoor temperature series all of whose values lie here is almost surely in kelvin
+KELVIN_RANGE_K = (200.0, 340.0)
 
 _KINDS = (
     (stat.S_ISDIR, "a directory"),
@@ -115,6 +117,67 @@ def read_regular_file(path: str, key: str, what: str = "a CSV file") -> bytes:
             return fh.read()
         except OSError as exc:
             raise fail(f"cannot read file ({exc.strerror})") from None
+
+
+def looks_like_kelvin(values_c: np.ndarray) -> bool:
+    """Return whether every value of a temperature series lies in :data:`KELVIN_RANGE_K`.
+
+    Parameters
+    ----------
+    values_c
+        The series as written, meant to be in °C.
+
+    Returns
+    -------
+    bool
+        True if the series is non-empty and all its values lie in [200, 340]: as °C it
+        would be hotter than anywhere on Earth, as kelvin it is −73 … 67 °C.
+    """
+    v = np.asarray(values_c, dtype=float)
+    lo, hi = KELVIN_RANGE_K
+    return bool(v.size) and bool(np.all((v >= lo) & (v <= hi)))
+
+
+def kelvin_message(values_c: np.ndarray) -> str:
+    """Describe a series that :func:`looks_like_kelvin`: its range as written and in °C."""
+    v = np.asarray(values_c, dtype=float)
+    lo, hi = float(v.min()), float(v.max())
+    return (
+        f"every value lies in {lo:g} … {hi:g}, hotter than anywhere on Earth as °C and "
+        f"{lo - 273.15:.2f} … {hi - 273.15:.2f} °C as kelvin: the values look like kelvin"
+    )
+
+
+def kelvin_warnings(path: str, key: str, column: str = "outdoor_temp_c") -> list[str]:
+    """Return a warning if the temperature column of a CSV file looks like kelvin.
+
+    Parameters
+    ----------
+    path
+        The CSV file.
+    key
+        The scenario key that names it.
+    column
+        The temperature column [°C].
+
+    Returns
+    -------
+    list of str
+        One warning naming the key, the file and the column, or none (also when the file
+        cannot be read: :func:`read_csv_series` reports that as an error).
+    """
+    try:
+        raw = read_regular_file(path, key)
+        values = pd.read_csv(io.BytesIO(raw), usecols=[column])[column]
+    except (DataError, ValueError, pd.errors.ParserError, UnicodeDecodeError):
+        return []
+    numbers = pd.to_numeric(values, errors="coerce").to_numpy(float)
+    if not np.isfinite(numbers).all() or not looks_like_kelvin(numbers):
+        return []
+    return [
+        f"{key}: {path}, column {column!r}: {kelvin_message(numbers)}; they are run as °C, "
+        "as written (convert with °C = K − 273.15)"
+    ]
 
 
 def _held_means(

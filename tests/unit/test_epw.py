@@ -326,6 +326,12 @@ def test_records_out_of_order_within_one_year_do_not_suggest_coerce_year(tmp_pat
     assert "coerce_year" not in text
 
 
+def test_dry_bulb_in_kelvin_is_named_as_such(tmp_path):
+    # 293.15 K = 20 °C: above the EPW's missing-value code 99.9 for the dry bulb
+    path = tiny_epw(tmp_path, [293.15, 294.15, 296.15, 295.15], [0.0, 1.0, 2.0, 3.0])
+    expect(path, "temp_air", "kelvin", "293.15", "296.15", "°C = K − 273.15")
+
+
 def test_an_epw_directory_or_fifo_is_refused_without_blocking(tmp_path):
     import os
     import threading
