@@ -81,6 +81,50 @@ def _require_in_run(run_dir: Path, name: str, what: str) -> None:
         raise _fail(ScenarioError(f"no {name}: not a {what}", file=str(run_dir)))
 
 
+def _output_file(path: Path, force: bool, option: str) -> None:
+    """Fail with exit status 2 unless ``path`` is a file that a command may write.
+
+    Parameters
+    ----------
+    path
+        The file given on the command line.
+    force
+        Whether an existing file may be replaced.
+    option
+        The option that named it, for the message (``-o``).
+    """
+    if path.is_dir():
+        raise _fail(
+            ScenarioError(
+                f"is a folder; expected the path of a file to write ({option} FILE)",
+                file=str(path),
+            )
+        )
+    if path.exists() and not path.is_file():
+        raise _fail(
+            ScenarioError(
+                f"exists and is no regular file (a device, a FIFO); expected the path of a "
+                f"file to write ({option} FILE)",
+                file=str(path),
+            )
+        )
+    if path.exists() and not force:
+        raise _fail(HvacsimError(f"{path} exists; use --force to overwrite it"))
+    if not path.parent.is_dir():
+        raise _fail(
+            ScenarioError(
+                f"its folder {path.parent} does not exist; expected a file in an existing folder",
+                file=str(path),
+            )
+        )
+
+
+def _write_failed(path: Path, exc: OSError) -> typer.Exit:
+    """Return the exit of a command whose output file ``path`` could not be written."""
+    where = exc.filename if exc.filename is not None else path
+    return _fail(ScenarioError(f"cannot write the file ({exc.strerror or exc})", file=str(where)))
+
+
 def _load(path: Path, overrides: list[str] | None):
     from hvacsim.scenario import load_scenario
 
@@ -322,9 +366,16 @@ def validate(
 def plot(run_dir: RunDirArg) -> None:
     """Redraw a run's figures from its CSV files."""
     from hvacsim import plotting
+    from hvacsim.runner import output_error
 
     _require_in_run(run_dir, "trace.csv", "run folder")
-    for p in plotting.save_run_figures(run_dir):
+    try:
+        written = plotting.save_run_figures(run_dir)
+    except HvacsimError as exc:
+        raise _fail(exc) from None
+    except OSError as exc:
+        raise _fail(output_error(run_dir, exc)) from None
+    for p in written:
         typer.echo(str(p))
 
 
@@ -341,10 +392,9 @@ def export(
     from hvacsim.io.results import write_json
 
     _setup_logging(False, True)
+    _output_file(output, force, "-o")
     try:
         sc = _load(scenario, set_)
-        if output.exists() and not force:
-            raise HvacsimError(f"{output} exists; use --force to overwrite it")
         if not 0 <= step < sc.time.n_steps:
             raise ScenarioError(
                 f"--step must lie in 0 … {sc.time.n_steps - 1}, found {step}", file=str(scenario)
@@ -352,7 +402,11 @@ def export(
         problem = export_problem(sc, step)
     except HvacsimError as exc:
         raise _fail(exc) from None
-    write_json(output, problem)
+    _output_file(output, force, "-o")  # again: it may have appeared while the step solved
+    try:
+        write_json(output, problem)
+    except OSError as exc:
+        raise _write_failed(output, exc) from None
     typer.echo(f"{output}: step {step}, objective {problem['objective_value']}")
 
 
@@ -561,7 +615,11 @@ def schema(
     if output is None:
         typer.echo(text)
     else:
-        output.write_text(text + "\n", encoding="utf-8")
+        _output_file(output, True, "-o")
+        try:
+            output.write_text(text + "\n", encoding="utf-8")
+        except OSError as exc:
+            raise _write_failed(output, exc) from None
         typer.echo(str(output))
 
 
@@ -624,9 +682,15 @@ def init(
 def report(run_dir: RunDirArg) -> None:
     """Rewrite a run's report.html (scenario summary, KPIs and figures in one file)."""
     from hvacsim.report import write_report
+    from hvacsim.runner import output_error
 
     _require_in_run(run_dir, "kpis.json", "finished run folder")
-    typer.echo(str(write_report(run_dir)))
+    try:
+        typer.echo(str(write_report(run_dir)))
+    except HvacsimError as exc:
+        raise _fail(exc) from None
+    except OSError as exc:
+        raise _fail(output_error(run_dir, exc)) from None
 
 
 @app.command()

@@ -8,13 +8,14 @@ Computation modules never import this one. Times are shown in the scenario's loc
 from __future__ import annotations
 
 import io
+import zoneinfo
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
-import yaml
 
+from hvacsim.errors import ScenarioError
 from hvacsim.io import results
 
 if TYPE_CHECKING:
@@ -299,22 +300,32 @@ def save_run_figures(run_dir: Path | str) -> list[Path]:
 
     Raises
     ------
-    ValueError
-        If trace.csv has no rows.
+    ScenarioError
+        Naming the file if trace.csv is missing, has no rows or is not a trace
+        (:func:`hvacsim.io.results.read_trace`), plan.csv is not a plan, or
+        scenario.resolved.yaml is no scenario mapping or names an unknown time zone.
     """
     run_dir = Path(run_dir)
     trace = results.read_trace(run_dir / results.TRACE)
-    if trace.empty:
-        raise ValueError(f"{run_dir / 'trace.csv'} has no rows to plot")
     plan_csv = run_dir / results.PLAN
-    plan = results.read_trace(plan_csv) if plan_csv.exists() else None
-    resolved = run_dir / results.RESOLVED
-    cfg = (yaml.safe_load(resolved.read_text(encoding="utf-8")) or {}) if resolved.exists() else {}
-    tz = (cfg.get("time") or {}).get("timezone") or "UTC"
+    plan = results.read_trace(plan_csv, required=("time",)) if plan_csv.exists() else None
+    cfg = results.read_run_config(run_dir)
+    time_cfg = cfg.get("time")
+    tz = str((time_cfg.get("timezone") if isinstance(time_cfg, dict) else None) or "UTC")
+    try:
+        zoneinfo.ZoneInfo(tz)
+    except (zoneinfo.ZoneInfoNotFoundError, ValueError):
+        raise ScenarioError(
+            f"expected an IANA time zone such as 'Europe/Paris', found {tz[:60]!r}",
+            file=str(run_dir / results.RESOLVED),
+            key="time.timezone",
+        ) from None
+    tariff = cfg.get("tariff")
+    currency = tariff.get("currency") if isinstance(tariff, dict) else None
     figures = [
         temperature_figure(trace, plan, tz),
         hvac_figure(trace, tz),
-        power_figure(trace, tz, currency=(cfg.get("tariff") or {}).get("currency")),
+        power_figure(trace, tz, currency=None if currency is None else str(currency)),
     ]
     return [
         save_figure(fig, run_dir / name) for fig, name in zip(figures, FIGURE_FILES, strict=True)

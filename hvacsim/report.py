@@ -11,12 +11,10 @@ from __future__ import annotations
 
 import base64
 import html
-import json
 from pathlib import Path
 from typing import Any
 
-import yaml
-
+from hvacsim.errors import ScenarioError
 from hvacsim.io import results
 from hvacsim.io.tables import CellStyle, cell_text
 
@@ -231,13 +229,17 @@ def kpi_rows(kpis: dict[str, Any]) -> list[tuple[str, str, str, str]]:
 
 
 def render_report(run_dir: Path | str) -> str:
-    """Render the HTML text of a run's report from the files of its folder."""
+    """Render the HTML text of a run's report from the files of its folder.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file if scenario.resolved.yaml or kpis.json is not what a run writes
+        (binary, malformed, of the wrong shape).
+    """
     run_dir = Path(run_dir)
-    resolved = run_dir / results.RESOLVED
-    cfg = yaml.safe_load(resolved.read_text(encoding="utf-8")) if resolved.exists() else {}
-    cfg = cfg or {}
-    kpis_path = run_dir / results.KPIS
-    kpis = json.loads(kpis_path.read_text(encoding="utf-8")) if kpis_path.exists() else {}
+    cfg = results.read_run_config(run_dir)
+    kpis = results.read_kpis(run_dir)
     name = str(cfg.get("name") or run_dir.name)
     parts = [
         "<!DOCTYPE html>",
@@ -249,14 +251,28 @@ def render_report(run_dir: Path | str) -> str:
     if cfg.get("description"):
         parts.append(f'<p class="description">{html.escape(str(cfg["description"]))}</p>')
     parts.append("<h2>Scenario</h2>")
-    parts.append(_table([(k, v) for k, v in scenario_summary(cfg)]))
+    try:
+        summary = scenario_summary(cfg)
+    except (AttributeError, TypeError, ValueError) as exc:  # a section of the wrong shape
+        raise ScenarioError(
+            f"not the scenario a run writes ({exc!s:.200}); expected its sections as "
+            "mappings (time, building, occupancy, tariff, …)",
+            file=str(run_dir / results.RESOLVED),
+        ) from None
+    parts.append(_table([(k, v) for k, v in summary]))
     parts.append("<h2>Key performance indicators</h2>")
     if kpis:
         parts.append(
             '<table id="kpis"><tr><th>KPI</th><th>value</th><th>unit</th>'
             "<th>kpis.json key</th></tr>"
         )
-        for key, label, value, unit in kpi_rows(kpis):
+        try:
+            rows = kpi_rows(kpis)
+        except (AttributeError, TypeError, ValueError) as exc:
+            raise ScenarioError(
+                f"not the KPIs a run writes ({exc!s:.200})", file=str(run_dir / results.KPIS)
+            ) from None
+        for key, label, value, unit in rows:
             parts.append(
                 f'<tr><th>{html.escape(label)}</th><td class="num">{html.escape(value)}</td>'
                 f"<td>{html.escape(unit)}</td><td><code>{html.escape(key)}</code></td></tr>"

@@ -371,8 +371,11 @@ def _run(
 ) -> RunResult:
     """Run ``loop`` into the folder ``out``, which this process has locked."""
     scenario = loop.scenario
+    nodes, zones = list(loop.plant.node_names), list(loop.structure.thermal.zone_names)
+    columns = results.trace_columns(nodes, zones)
     if resume:
-        saved, kept_rows = results.prepare_resume(out)
+        saved, kept_rows = results.prepare_resume(out, columns)
+        _restore(loop, saved, out)
     handler = _file_logger(out / results.LOG, append=resume)
     root = logging.getLogger("hvacsim")
     root.addHandler(handler)
@@ -402,9 +405,7 @@ def _run(
                 clipped["solar_w_m2_daytime"],
                 clipped["solar_w_m2_above_bound"],
             )
-        nodes, zones = list(loop.plant.node_names), list(loop.structure.thermal.zone_names)
         if resume:
-            loop.restore(saved)
             if loop.k != kept_rows:
                 raise RuntimeError(f"checkpoint at step {loop.k} but trace holds {kept_rows} rows")
             log.info("resuming %s at step %d of %d", scenario.name, loop.k, loop.n_steps)
@@ -415,7 +416,6 @@ def _run(
                 scenario.time.n_steps,
                 scenario.time.step,
             )
-        columns = results.trace_columns(nodes, zones)
         with results.TraceWriter(out / results.TRACE, columns, append=resume) as tw:
 
             def record(rec: StepRecord) -> None:
@@ -473,6 +473,36 @@ def _run(
         root.removeHandler(handler)
         root.setLevel(old_level)
         handler.close()
+
+
+def _restore(loop: ClosedLoop, saved: dict[str, np.ndarray], out: Path) -> None:
+    """Continue ``loop`` from the checkpoint ``saved`` of the run in ``out``.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the checkpoint if its step lies beyond the run or its arrays are not
+        those of this run's plant and controller; the message gives the command that
+        starts the run again.
+    """
+    path = out / results.CHECKPOINT
+    again = f"start the run again with `{results.restart_command(out)}`"
+    k = int(saved["k"])
+    if k > loop.n_steps:
+        raise ScenarioError(
+            f"the checkpoint is at step {k}, beyond the run's {loop.n_steps} steps; {again}",
+            file=str(path),
+        )
+    try:
+        loop.restore(saved)
+    except HvacsimError:
+        raise
+    except (KeyError, ValueError, IndexError, TypeError) as exc:
+        why = f"no array {exc.args[0]!r}" if isinstance(exc, KeyError) else f"{exc!s:.200}"
+        raise ScenarioError(
+            f"the checkpoint does not fit this run's plant and controller ({why}); " + again,
+            file=str(path),
+        ) from None
 
 
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:

@@ -19,6 +19,7 @@ import os
 import stat
 import tempfile
 import time
+import zipfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -285,20 +286,90 @@ def remove_checkpoint(out: Path) -> None:
     (Path(out) / CHECKPOINT).unlink(missing_ok=True)
 
 
+def restart_command(out: Path) -> str:
+    """Return the command that starts the run in ``out`` again, from its first step.
+
+    The run's own scenario.resolved.yaml is the scenario (every default filled in, data
+    paths absolute); ``--force`` replaces the files of the run that stopped.
+    """
+    out = Path(out)
+    return f"hvacsim run {out / RESOLVED} --out {out} --force"
+
+
 def check_resumable(out: Path) -> None:
-    """Raise unless ``out`` holds an interrupted run that can be resumed."""
+    """Raise unless ``out`` holds an interrupted run that can be resumed.
+
+    Raises
+    ------
+    OutputExistsError
+        If ``out`` holds a finished run, or no checkpoint: the message gives the command
+        that works instead (a run stopped within its first step, before its first
+        checkpoint, is started again from its scenario.resolved.yaml).
+    """
     out = Path(out)
     if (out / KPIS).exists():
         raise OutputExistsError(f"{out} holds a finished run (kpis.json); nothing to resume")
     missing = [f for f in (CHECKPOINT, TRACE, RESOLVED) if not (out / f).exists()]
-    if missing:
+    if missing == [CHECKPOINT]:
         raise OutputExistsError(
-            f"{out} holds no interrupted run to resume (no {', '.join(missing)}); "
-            "start one with `hvacsim run SCENARIO --out DIR`"
+            f"{out}: the run stopped before its first step was complete (no {CHECKPOINT} "
+            f"yet), so there is nothing to resume; start it again with `{restart_command(out)}`"
+        )
+    if missing:
+        if (out / RESOLVED).exists():
+            again = f"start it again with `{restart_command(out)}`"
+        elif any((out / f).exists() for f in OUTPUT_FILES):
+            again = f"start one with `hvacsim run SCENARIO --out {out} --force`"
+        else:
+            again = f"start one with `hvacsim run SCENARIO --out {out}`"
+        raise OutputExistsError(
+            f"{out} holds no interrupted run to resume (no {', '.join(missing)}); {again}"
         )
 
 
-def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
+def read_checkpoint(out: Path) -> dict[str, np.ndarray]:
+    """Read the checkpoint of the run in ``out`` (:func:`write_checkpoint`).
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file if it is empty, no numpy archive, holds objects (pickles are
+        never loaded) or has no step count ``k``; the message gives the command that
+        starts the run again.
+    """
+    path = Path(out) / CHECKPOINT
+    again = f"the run cannot continue from it; start it again with `{restart_command(out)}`"
+    expected = f"expected the numpy archive (.npz) a run writes after each step: {again}"
+    try:
+        if path.stat().st_size == 0:
+            raise ScenarioError(f"the checkpoint is empty; {expected}", file=str(path))
+        if not zipfile.is_zipfile(path):
+            raise ScenarioError(f"the checkpoint is no numpy archive; {expected}", file=str(path))
+        with np.load(path, allow_pickle=False) as z:
+            saved = {k: z[k] for k in z.files}
+    except ScenarioError:
+        raise
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile, KeyError) as exc:
+        raise ScenarioError(
+            f"unreadable checkpoint ({exc!s:.200}); {expected}", file=str(path)
+        ) from None
+    odd = [name for name, a in saved.items() if not isinstance(a, np.ndarray)]
+    if odd:
+        raise ScenarioError(
+            f"the checkpoint's {odd[0]!r} is no numpy array; {expected}", file=str(path)
+        )
+    k = saved.get("k")
+    if k is None or k.shape != () or k.dtype.kind not in "iu" or int(k) < 0:
+        raise ScenarioError(
+            f"the checkpoint holds no step count (an integer 'k' >= 0): {again}",
+            file=str(path),
+        )
+    return saved
+
+
+def prepare_resume(
+    out: Path, columns: Sequence[str] | None = None
+) -> tuple[dict[str, np.ndarray], int]:
     """Load the checkpoint of an interrupted run and cut its trace back to match.
 
     The trace keeps the rows of the steps that the checkpoint holds: a partial last
@@ -309,6 +380,9 @@ def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
     ----------
     out
         The run folder.
+    columns
+        The columns trace.csv must have (:func:`trace_columns` of the run's scenario);
+        None: any header.
 
     Returns
     -------
@@ -320,23 +394,62 @@ def prepare_resume(out: Path) -> tuple[dict[str, np.ndarray], int]:
     OutputExistsError
         If ``out`` holds no interrupted run, or its trace has fewer rows than the
         checkpoint has steps.
+    ScenarioError
+        If the checkpoint is unreadable (:func:`read_checkpoint`), or trace.csv is empty,
+        no UTF-8 text, has other columns than ``columns``, or a kept row that is not the
+        step of its place (each message names the file and gives the command that starts
+        the run again).
     """
     out = Path(out)
     check_resumable(out)
-    with np.load(out / CHECKPOINT) as z:
-        saved = {k: z[k] for k in z.files}
+    saved = read_checkpoint(out)
     steps = int(saved["k"])
-    raw = (out / TRACE).read_bytes()
+    path = out / TRACE
+    again = f"start the run again with `{restart_command(out)}`"
+    raw = path.read_bytes()
     lines = raw.split(b"\n")
     complete = lines[:-1]  # the text after the last newline is a partial row (or empty)
+    if not complete:
+        raise ScenarioError(
+            f"no header line: the file is empty or holds one partial line; {again}",
+            file=str(path),
+        )
     header, rows = complete[0], complete[1:]
     if len(rows) < steps:
         raise OutputExistsError(
-            f"{out}: the checkpoint is at step {steps} but trace.csv has only {len(rows)} rows"
+            f"{out}: the checkpoint is at step {steps} but trace.csv has only {len(rows)} "
+            f"rows; {again}"
         )
+    try:
+        text = b"\n".join([header, *rows[:steps]]).decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(
+            f"not UTF-8 text (byte {exc.start} of the rows kept); expected the trace a run "
+            f"writes; {again}",
+            file=str(path),
+        ) from None
+    table = list(csv.reader(io.StringIO(text)))
+    if columns is not None and table[0] != list(columns):
+        unknown = [c for c in table[0] if c not in columns][:5]
+        lacking = [c for c in columns if c not in table[0]][:5]
+        raise ScenarioError(
+            f"its header is not the one this run writes (missing {lacking}, unexpected "
+            f"{unknown}); {again}",
+            file=str(path),
+            line=1,
+        )
+    where = table[0].index("step") if "step" in table[0] else None
+    for i, row in enumerate(table[1:]):
+        if len(row) != len(table[0]) or (where is not None and row[where] != str(i)):
+            raise ScenarioError(
+                f"row {i + 1} is not step {i} with the header's {len(table[0])} fields "
+                f"(found {len(row)} fields); expected the rows a run writes; {again}",
+                file=str(path),
+                line=i + 2,
+            )
     kept = b"\n".join([header, *rows[:steps]]) + b"\n"
     if kept != raw:
-        write_atomic(out / TRACE, kept)
+        write_atomic(path, kept)
     return saved, steps
 
 
@@ -724,6 +837,56 @@ def plan_frame(
     return df
 
 
+def read_run_config(run_dir: Path | str) -> dict[str, Any]:
+    """Return the raw data of a run folder's scenario.resolved.yaml; {} if it has none.
+
+    For the figures and the report, which read its time zone, currency and summary.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file if it is no YAML mapping (binary, malformed, a list).
+    """
+    from hvacsim.scenario import read_yaml  # scenario imports nothing of io: no cycle
+
+    path = Path(run_dir) / RESOLVED
+    if not path.exists():
+        return {}
+    data, _ = read_yaml(path)
+    if not isinstance(data, dict):
+        raise ScenarioError(
+            f"expected the mapping of scenario keys that a run writes, found {type(data).__name__}",
+            file=str(path),
+        )
+    return data
+
+
+def read_kpis(run_dir: Path | str) -> dict[str, Any]:
+    """Return a run folder's kpis.json; {} if it has none (the run did not finish).
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file if it is no UTF-8 JSON object.
+    """
+    path = Path(run_dir) / KPIS
+    try:
+        kpis = json.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        return {}
+    except (UnicodeDecodeError, ValueError, OSError) as exc:
+        raise ScenarioError(
+            f"unreadable ({exc!s:.200}); expected the JSON object a finished run writes",
+            file=str(path),
+        ) from None
+    if not isinstance(kpis, dict):
+        raise ScenarioError(
+            f"expected the JSON object a finished run writes, found {type(kpis).__name__}",
+            file=str(path),
+        )
+    return kpis
+
+
 def write_json(path: Path, obj: Any) -> None:
     """Write JSON atomically; NaN (not a JSON value) is written as null."""
     write_atomic(path, json.dumps(_clean(obj), indent=2, allow_nan=False) + "\n")
@@ -743,8 +906,82 @@ def _clean(o: Any) -> Any:
     return o
 
 
-def read_trace(path: Path) -> pd.DataFrame:
-    """Read trace.csv into a DataFrame with a time-zone-aware (UTC) ``time`` column."""
-    df = pd.read_csv(path)
-    df["time"] = pd.to_datetime(df["time"], format="ISO8601", utc=True)
+# the columns of trace.csv that hold text, not numbers
+TEXT_COLUMNS = ("time", "solver_status")
+
+
+def read_trace(path: Path, required: Sequence[str] | None = None) -> pd.DataFrame:
+    """Read trace.csv (or plan.csv) into a DataFrame with a time-zone-aware (UTC) ``time``.
+
+    Parameters
+    ----------
+    path
+        The file.
+    required
+        The columns it must have; None: those of a trace (:data:`FIXED_COLUMNS`, and
+        for each zone its temperature and comfort-violation columns).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per step; every column but ``time`` and ``solver_status`` numeric.
+
+    Raises
+    ------
+    ScenarioError
+        Naming the file (and the line or column) if it is missing, empty, no UTF-8
+        text, no CSV, lacks a required column, or holds a time that is no ISO 8601 time
+        or text in a number column.
+    """
+    path = Path(path)
+    expected = f"expected the {path.name} that a run writes"
+    try:
+        df = pd.read_csv(path, encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError(f"file not found; {expected}", file=str(path)) from None
+    except pd.errors.EmptyDataError:
+        raise ScenarioError(f"the file is empty; {expected}", file=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise ScenarioError(
+            f"not UTF-8 text (byte {exc.start}); {expected}", file=str(path)
+        ) from None
+    except (pd.errors.ParserError, ValueError, OSError) as exc:
+        raise ScenarioError(f"unreadable ({exc!s:.200}); {expected}", file=str(path)) from None
+    columns = [str(c) for c in df.columns]
+    if required is None:
+        zones = zones_of_columns(columns)
+        need = [*FIXED_COLUMNS, *(node_temp_column(z) for z in zones)]
+        need += [zone_violation_column(z) for z in zones]
+        if not zones:
+            need.append(zone_flow_column("<zone>"))
+    else:
+        need = list(required)
+    missing = [c for c in need if c not in columns]
+    if missing:
+        shown = ", ".join(missing[:5]) + (" …" if len(missing) > 5 else "")
+        raise ScenarioError(
+            f"missing column(s) {shown} ({len(missing)} in all); {expected}", file=str(path)
+        )
+    if df.empty:
+        raise ScenarioError(f"a header but no rows; {expected}", file=str(path), line=2)
+    times = pd.to_datetime(df["time"], format="ISO8601", utc=True, errors="coerce")
+    if times.isna().any():
+        i = int(times.isna().to_numpy().argmax())
+        raise ScenarioError(
+            f"row {i + 1}, column 'time': expected an ISO 8601 time with UTC offset, found "
+            f"{str(df['time'].iloc[i])[:60]!r}",
+            file=str(path),
+            line=i + 2,
+        )
+    df["time"] = times
+    for c in columns:
+        if c in TEXT_COLUMNS or pd.api.types.is_numeric_dtype(df[c]):
+            continue
+        numbers = pd.to_numeric(df[c], errors="coerce")
+        i = int((numbers.isna() & df[c].notna()).to_numpy().argmax())
+        raise ScenarioError(
+            f"row {i + 1}, column {c!r}: expected a number, found {str(df[c].iloc[i])[:60]!r}",
+            file=str(path),
+            line=i + 2,
+        )
     return df

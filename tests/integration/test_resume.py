@@ -237,3 +237,182 @@ def test_a_run_without_an_inputs_record_is_not_resumed(csv_run):
     assert r.exit_code == 2, r.output
     assert "Traceback" not in r.output
     assert f"{out / results.INPUTS}: missing" in r.output, r.output
+
+
+# ------------------------------------------- damaged run folders and the first step
+def _thermostat_smoke(scenarios_dir):
+    return load_scenario(scenarios_dir / "smoke.yaml", ["controller.kind=thermostat"])
+
+
+@pytest.fixture
+def interrupted(scenarios_dir, tmp_path):
+    """A thermostat smoke run interrupted after 3 of its 12 steps, and the trace of the
+    uninterrupted run (a separate folder: the reference a restart must reproduce)."""
+    from hvacsim.simulate import ClosedLoop
+
+    sc = _thermostat_smoke(scenarios_dir)
+    ref = pd.read_csv(run_scenario(sc, tmp_path / "ref", plots=False).out_dir / "trace.csv")
+    out = tmp_path / "run"
+    run_scenario(sc, out, plots=False)
+    (out / results.KPIS).unlink()
+    loop = ClosedLoop(sc)
+    for _ in range(3):
+        loop.advance()
+    results.write_checkpoint(out, loop.checkpoint())
+    return out, ref
+
+
+def _garbage_npz_member(path):
+    import zipfile
+
+    with zipfile.ZipFile(path, "w") as z:
+        z.writestr("k.npy", b"not an array")
+
+
+def _checkpoint_without(path, name):
+    with np.load(path) as z:
+        kept = {k: z[k] for k in z.files if not k.startswith(name)}
+    np.savez(path, **kept)
+
+
+def _checkpoint_at(path, k):
+    with np.load(path) as z:
+        saved = {n: z[n] for n in z.files}
+    saved["k"] = np.asarray(k)
+    np.savez(path, **saved)
+
+
+def _header(path, text):
+    lines = path.read_text().split("\n")
+    path.write_text("\n".join([text, *lines[1:]]))
+
+
+def _row(path, i, step):
+    lines = path.read_text().split("\n")
+    fields = lines[i + 1].split(",")
+    fields[1] = str(step)
+    lines[i + 1] = ",".join(fields)
+    path.write_text("\n".join(lines))
+
+
+DAMAGE = {
+    "empty checkpoint": (results.CHECKPOINT, lambda p: p.write_bytes(b""), "is empty"),
+    "checkpoint of random bytes": (
+        results.CHECKPOINT,
+        lambda p: p.write_bytes(bytes(range(256)) * 8),
+        "is no numpy archive",
+    ),
+    "checkpoint member no array": (
+        results.CHECKPOINT,
+        _garbage_npz_member,
+        "the checkpoint's 'k' is no numpy array",
+    ),
+    "checkpoint without a step": (
+        results.CHECKPOINT,
+        lambda p: _checkpoint_without(p, "k"),
+        "holds no step count",
+    ),
+    "checkpoint without the plant": (
+        results.CHECKPOINT,
+        lambda p: _checkpoint_without(p, "plant."),
+        "does not fit this run's plant and controller (no array",
+    ),
+    "checkpoint beyond the run": (
+        results.CHECKPOINT,
+        lambda p: _checkpoint_at(p, 99),
+        "has only 12 rows",
+    ),
+    "empty trace": (results.TRACE, lambda p: p.write_bytes(b""), "no header line"),
+    "trace of random bytes": (
+        results.TRACE,
+        lambda p: p.write_bytes(bytes(range(128, 256)) * 40 + b"\n" * 5),
+        "not UTF-8 text",
+    ),
+    "trace with another header": (
+        results.TRACE,
+        lambda p: _header(p, "a,b,c"),
+        "its header is not the one this run writes",
+    ),
+    "trace row of another step": (
+        results.TRACE,
+        lambda p: _row(p, 1, 7),
+        "row 2 is not step 1",
+    ),
+}
+
+
+@pytest.mark.parametrize("damage", list(DAMAGE), ids=list(DAMAGE))
+def test_a_damaged_checkpoint_or_trace_is_refused_with_a_command_that_works(interrupted, damage):
+    """exit 2 naming the file; the command the message gives then runs the scenario
+    again from its first step, to the trace of an uninterrupted run."""
+    import shlex
+
+    from typer.testing import CliRunner
+
+    from hvacsim.cli import app
+
+    out, ref = interrupted
+    name, spoil, fragment = DAMAGE[damage]
+    spoil(out / name)
+    r = CliRunner().invoke(app, ["run", "--resume", str(out), "-q", "--no-plots"])
+    assert r.exit_code == 2, r.output
+    assert "Traceback" not in r.output
+    assert r.output.startswith("error: "), r.output
+    assert str(out) in r.output.splitlines()[0], r.output
+    assert fragment in r.output, r.output
+    command = f"hvacsim run {out / results.RESOLVED} --out {out} --force"
+    assert f"`{command}`" in r.output, r.output
+    again = CliRunner().invoke(app, [*shlex.split(command)[1:], "-q", "--no-plots"])
+    assert again.exit_code == 0, again.output
+    _same_trace(pd.read_csv(out / "trace.csv"), ref)
+
+
+def test_sigkill_in_the_first_step_suggests_a_command_that_works(scenarios_dir, tmp_path):
+    """Killed before the first step's checkpoint: --resume says so and gives the command
+    that starts the run again; that command ends with the uninterrupted trace."""
+    import shlex
+
+    smoke = scenarios_dir / "smoke.yaml"
+    sc = load_scenario(smoke)
+    ref = pd.read_csv(run_scenario(sc, tmp_path / "ref", plots=False).out_dir / "trace.csv")
+    out = tmp_path / "run"
+    proc = subprocess.Popen(
+        _cli("run", smoke, "--out", out, "-q", "--no-plots"),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    trace = out / "trace.csv"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not trace.exists():
+        time.sleep(0.001)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    if (out / results.CHECKPOINT).exists():
+        pytest.skip("the first step was complete before the kill")
+    assert trace.read_bytes().count(b"\n") <= 2  # the header, at most a row of step 0
+    done = subprocess.run(_cli("run", "--resume", out, "-q"), capture_output=True, text=True)
+    assert done.returncode == 2, done.stderr
+    assert "Traceback" not in done.stderr
+    assert "the run stopped before its first step was complete" in done.stderr, done.stderr
+    command = f"hvacsim run {out / results.RESOLVED} --out {out} --force"
+    assert f"`{command}`" in done.stderr, done.stderr
+    again = subprocess.run(
+        _cli(*shlex.split(command)[1:], "-q", "--no-plots"), capture_output=True, text=True
+    )
+    assert again.returncode == 0, again.stderr
+    _same_trace(pd.read_csv(trace), ref)
+
+
+def test_a_folder_without_a_run_suggests_starting_one(tmp_path):
+    from typer.testing import CliRunner
+
+    from hvacsim.cli import app
+
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    r = CliRunner().invoke(app, ["run", "--resume", str(empty)])
+    assert r.exit_code == 2
+    assert f"start one with `hvacsim run SCENARIO --out {empty}`" in r.output, r.output
+    (empty / results.TRACE).write_text("x\n")  # hvacsim's own file: --force replaces it
+    r = CliRunner().invoke(app, ["run", "--resume", str(empty)])
+    assert f"`hvacsim run SCENARIO --out {empty} --force`" in r.output, r.output
