@@ -531,6 +531,19 @@ def read_inputs(out: Path) -> dict[str, str]:
     return digests
 
 
+def _open_mode(path: Path) -> int:
+    """Return the permission bits ``open(path, "w")`` would leave ``path`` with."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        st = None
+    if st is not None and stat.S_ISREG(st.st_mode):
+        return stat.S_IMODE(st.st_mode)
+    umask = os.umask(0o022)  # read it: the only portable way sets it, so set it back
+    os.umask(umask)
+    return 0o666 & ~umask
+
+
 def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> None:
     """Write a file atomically: through a temporary file in the same folder and a rename.
 
@@ -546,11 +559,21 @@ def write_atomic(path: Path | str, data: str | bytes, *, fsync: bool = True) -> 
     fsync
         Force the content to disk before the rename, so that it survives a crash of the
         machine too (not only of the process). Off for files rewritten at every step.
+
+    Notes
+    -----
+    The file gets the permissions that ``open(path, "w")`` would give it: those of the
+    file it replaces, or for a new file 0o666 less the process's umask (0o644 under the
+    usual umask 022). The temporary file, which mkstemp makes 0o600, is changed to them
+    before the rename, so kpis.json, plan.csv and the figures are as readable as
+    trace.csv and run.log, which are opened plainly.
     """
     path = Path(path)
     raw = data.encode("utf-8") if isinstance(data, str) else data
+    mode = _open_mode(path)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, mode)
         with os.fdopen(fd, "wb") as fh:
             fh.write(raw)
             if fsync:
