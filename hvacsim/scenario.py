@@ -15,9 +15,7 @@ import difflib
 import functools
 import logging
 import math
-import os
 import re
-import stat
 import zoneinfo
 from pathlib import Path
 from types import UnionType
@@ -42,6 +40,7 @@ from hvacsim.components.pv import PaperPV, PVWattsPV
 from hvacsim.errors import KeyedError, ScenarioError
 from hvacsim.fields import DATA_FILE, DataFile, FiniteFloat, Fraction, NonNegFloat, PosFloat
 from hvacsim.forecasts import ForecastErrorConfig, WhiteForecastError
+from hvacsim.io.files import NotARegularFile, read_regular
 from hvacsim.physics import rc_network
 
 log = logging.getLogger(__name__)
@@ -1646,30 +1645,13 @@ def _read_bounded(p: Path) -> bytes:
         bound.
     """
     try:
-        fd = os.open(p, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        raw = read_regular(p, YAML_MAX_BYTES)
     except FileNotFoundError:
         raise ScenarioError("file not found", file=str(p)) from None
-    except IsADirectoryError:
-        raise ScenarioError("expected a YAML file, found a directory", file=str(p)) from None
+    except NotARegularFile as exc:
+        raise ScenarioError(f"expected a YAML file, found {exc.kind}", file=str(p)) from None
     except OSError as exc:
         raise ScenarioError(f"cannot read file ({exc.strerror})", file=str(p)) from None
-    try:
-        mode = os.fstat(fd).st_mode
-    except BaseException:
-        os.close(fd)
-        raise
-    if not stat.S_ISREG(mode):
-        os.close(fd)
-        kinds = [(stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO")]
-        kinds += [(stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device")]
-        kinds += [(stat.S_ISSOCK, "a socket")]
-        kind = next((name for test, name in kinds if test(mode)), "no regular file")
-        raise ScenarioError(f"expected a YAML file, found {kind}", file=str(p))
-    with os.fdopen(fd, "rb") as fh:
-        try:
-            raw = fh.read(YAML_MAX_BYTES + 1)
-        except OSError as exc:
-            raise ScenarioError(f"cannot read file ({exc.strerror})", file=str(p)) from None
     if len(raw) > YAML_MAX_BYTES:
         raise ScenarioError(
             f"the file is larger than {YAML_MAX_BYTES // 1024**2} MiB, the most a scenario "

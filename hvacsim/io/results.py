@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import OutputExistsError, ScenarioError
+from hvacsim.io.files import read_regular
 from hvacsim.system import Plan, StepData
 
 try:
@@ -466,17 +467,7 @@ def file_sha256(path: Path | str) -> str:
         If the file cannot be read or is not a regular file (a folder, a FIFO: opened
         without blocking, so that a FIFO with no writer does not hang the caller).
     """
-    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-    try:
-        regular = stat.S_ISREG(os.fstat(fd).st_mode)
-    except BaseException:
-        os.close(fd)
-        raise
-    if not regular:
-        os.close(fd)
-        raise OSError(errno.EINVAL, "not a regular file", str(path))
-    with os.fdopen(fd, "rb") as fh:
-        return hashlib.file_digest(fh, "sha256").hexdigest()
+    return hashlib.sha256(read_regular(path)).hexdigest()
 
 
 def write_inputs(out: Path, sha256: dict[str, str]) -> None:

@@ -22,36 +22,19 @@ anything is read from it (a FIFO is opened without blocking).
 from __future__ import annotations
 
 import io
-import os
 import re
-import stat
 from collections.abc import Sequence
 
 import numpy as np
 import pandas as pd
 
 from hvacsim.errors import DataError
+from hvacsim.io.files import NotARegularFile, read_regular
 
 _OFFSET = re.compile(r"(?:Z|[+-]\d\d:?\d\d)$")
 INTERPOLATED = ("outdoor_temp_c",)
 # an outdoor temperature series all of whose values lie here is almost surely in kelvin
 KELVIN_RANGE_K = (200.0, 340.0)
-
-_KINDS = (
-    (stat.S_ISDIR, "a directory"),
-    (stat.S_ISFIFO, "a FIFO (named pipe)"),
-    (stat.S_ISCHR, "a character device"),
-    (stat.S_ISBLK, "a block device"),
-    (stat.S_ISSOCK, "a socket"),
-)
-
-
-def _kind_of(mode: int) -> str:
-    """Name the kind of a file that is not a regular file."""
-    for test, name in _KINDS:
-        if test(mode):
-            return name
-    return "not a regular file"
 
 
 def _duration(td: pd.Timedelta) -> str:
@@ -93,30 +76,13 @@ def read_regular_file(path: str, key: str, what: str = "a CSV file") -> bytes:
         return DataError(msg, file=path, key=key)
 
     try:
-        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        return read_regular(path)
     except FileNotFoundError:
         raise fail("file not found") from None
-    except OSError as exc:  # e.g. a socket (ENXIO), no permission
-        try:
-            mode = os.stat(path).st_mode
-        except OSError:
-            mode = stat.S_IFREG
-        if not stat.S_ISREG(mode):
-            raise fail(f"expected {what}, found {_kind_of(mode)}") from None
+    except NotARegularFile as exc:
+        raise fail(f"expected {what}, found {exc.kind}") from None
+    except OSError as exc:
         raise fail(f"cannot read file ({exc.strerror})") from None
-    try:
-        mode = os.fstat(fd).st_mode
-    except BaseException:
-        os.close(fd)
-        raise
-    if not stat.S_ISREG(mode):
-        os.close(fd)
-        raise fail(f"expected {what}, found {_kind_of(mode)}")
-    with os.fdopen(fd, "rb") as fh:
-        try:
-            return fh.read()
-        except OSError as exc:
-            raise fail(f"cannot read file ({exc.strerror})") from None
 
 
 def looks_like_kelvin(values_c: np.ndarray) -> bool:
