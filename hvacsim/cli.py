@@ -362,20 +362,25 @@ def validate(
     )
 
 
-@app.command()
-def plot(run_dir: RunDirArg) -> None:
-    """Redraw a run's figures from its CSV files."""
-    from hvacsim import plotting
+def _rewriting(run_dir: Path, write):
+    """Return ``write(run_dir)``, its errors mapped to exit 2 (a run's files rewritten)."""
     from hvacsim.runner import output_error
 
-    _require_in_run(run_dir, "trace.csv", "run folder")
     try:
-        written = plotting.save_run_figures(run_dir)
+        return write(run_dir)
     except HvacsimError as exc:
         raise _fail(exc) from None
     except OSError as exc:
         raise _fail(output_error(run_dir, exc)) from None
-    for p in written:
+
+
+@app.command()
+def plot(run_dir: RunDirArg) -> None:
+    """Redraw a run's figures from its CSV files."""
+    from hvacsim import plotting
+
+    _require_in_run(run_dir, "trace.csv", "run folder")
+    for p in _rewriting(run_dir, plotting.save_run_figures):
         typer.echo(str(p))
 
 
@@ -682,15 +687,9 @@ def init(
 def report(run_dir: RunDirArg) -> None:
     """Rewrite a run's report.html (scenario summary, KPIs and figures in one file)."""
     from hvacsim.report import write_report
-    from hvacsim.runner import output_error
 
     _require_in_run(run_dir, "kpis.json", "finished run folder")
-    try:
-        typer.echo(str(write_report(run_dir)))
-    except HvacsimError as exc:
-        raise _fail(exc) from None
-    except OSError as exc:
-        raise _fail(output_error(run_dir, exc)) from None
+    typer.echo(str(_rewriting(run_dir, write_report)))
 
 
 @app.command()
