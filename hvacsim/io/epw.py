@@ -41,7 +41,7 @@ import numpy as np
 import pandas as pd
 
 from hvacsim.errors import DataError
-from hvacsim.io.timeseries import kelvin_message, looks_like_kelvin, read_regular_file
+from hvacsim.io.timeseries import kelvin_message, looks_like_kelvin, read_regular_file, utc_iso
 
 HOUR = pd.Timedelta("1h")
 HEADER_LINES = 8
@@ -357,14 +357,10 @@ def read_epw_steps(
     lo = max(hour_start[0], instant[0])
     hi = min(hour_start[-1] + HOUR.value, instant[-1])
     if need_lo < lo or need_hi > hi:
-
-        def iso(ns: int) -> str:
-            return pd.Timestamp(int(ns), tz="UTC").isoformat()
-
         raise fail(
-            f"data cover {iso(lo)} … {iso(hi)} (UTC; temperatures are values at the end of "
-            f"each hour) but the run with its prediction window needs {iso(need_lo)} … "
-            f"{iso(need_hi)}"
+            f"data cover {utc_iso(lo)} … {utc_iso(hi)} (UTC; temperatures are values at the end of "
+            f"each hour) but the run with its prediction window needs {utc_iso(need_lo)} … "
+            f"{utc_iso(need_hi)}"
         )
     out = pd.DataFrame(index=index)
     for col, (name, timing) in USED.items():

@@ -37,6 +37,11 @@ INTERPOLATED = ("outdoor_temp_c",)
 KELVIN_RANGE_K = (200.0, 340.0)
 
 
+def utc_iso(ns: int) -> str:
+    """Write a time given in nanoseconds since 1970 (UTC) in ISO 8601."""
+    return pd.Timestamp(int(ns), tz="UTC").isoformat()
+
+
 def _duration(td: pd.Timedelta) -> str:
     """Write a duration as the scenario writes steps: ``1h``, ``15min``, ``7.5s``."""
     for unit, name in ((pd.Timedelta("1h"), "h"), (pd.Timedelta("1min"), "min")):
@@ -282,13 +287,9 @@ def read_csv_series(
         how.append("temperatures are interpolated between samples")
     last_needed = max(needs)
     if t.asi8[0] > starts.min() or t.asi8[-1] < last_needed:
-
-        def iso(ns: int) -> str:
-            return pd.Timestamp(int(ns), tz="UTC").isoformat()
-
         raise fail(
             f"data cover {t[0].isoformat()} … {t[-1].isoformat()} (UTC) but the run with its "
-            f"prediction window needs {iso(int(starts.min()))} … {iso(last_needed)} "
+            f"prediction window needs {utc_iso(int(starts.min()))} … {utc_iso(last_needed)} "
             f"({'; '.join(how)})"
         )
     out = pd.DataFrame(index=index)
