@@ -349,7 +349,9 @@ class IpoptSolver:
                 ) from None
             self.options = check_ipopt_options(self.options)
             self.warm_options = check_ipopt_options(self.warm_options)
-            check_ipopt_options({**self.options, **self.warm_options})
+            # each option is checked alone above; a warm solve uses both sets together
+            together = {**self.options, **self.warm_options}
+            _try_options(together, ", ".join(together))
         elif name == "ipopt":
             self._solver = pyo.SolverFactory("ipopt")
             if not self._solver.available(exception_flag=False):
