@@ -311,6 +311,7 @@ def start_values(
         return temps
 
     out = mpc_model.start_values(st, data, x0, guess, cold_temps=rollout)
+    del out["v"]  # the linear program has no room-input variable
     out["pcurt"] = np.minimum(out["pcurt"], data.pv_kw)
     fan, chiller = mpc_model.hvac_powers(st, out["u"], out["x"], data.disturbances, lm)
     out["ph"] = np.minimum(np.maximum(0.0, fan + chiller), st.air_handler.power_max_kw)

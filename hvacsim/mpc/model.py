@@ -1,7 +1,8 @@
 """The NL-EMPC as a Pyomo model: built once per run, data loaded each step.
 
 Decision variables over the window k = 0…W−1 (states j = 0…W):
-node temperatures x[j, i], supply-air flows u[k, z], battery power (net ``pb`` for
+node temperatures x[j, i], supply-air flows u[k, z], each zone's room input
+v[k, z] = u (T_sa − y) (defined by a constraint, so that the dynamics are linear), battery power (net ``pb`` for
 model "paper", ``pch``/``pdis`` for "split"), SOC soc[j], curtailed PV, purchased
 grid power, comfort slack s[j, z] ≥ 0 and, where some zone has a heat pump, its thermal
 power qh[k, z] ∈ [0, Q_h,max,z] (0 for a zone without one). The dynamics keep the bilinear
@@ -59,16 +60,26 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     def rooms(b, k):
         return [b.x[k, room[z]] for z in range(m)]
 
-    room_inputs: dict[int, list] = {}  # u ∘ (T_sa − y) of step k, the bilinear term
+    # The room input v = u ∘ (T_sa − y), the bilinear term, is a variable of its own, defined
+    # by one constraint per zone and step: the dynamics are then linear. Written inline in
+    # every row of B that it enters instead, its nonlinear terms (and their derivatives) are
+    # repeated in each such row. Measured with 16 rooms, W = 96, 4 warm steps: 1.91 -> 1.05 s
+    # per step (median), the same closed-loop cost to 1e-15; with a reduced model whose B is
+    # dense, 1.21 -> 0.33 s (benchmarks/results).
+    mdl.v = pyo.Var(mdl.K, mdl.Z, initialize=0.0)
+    room_inputs: dict[int, list] = {}
+
+    @mdl.Constraint(mdl.K, mdl.Z)
+    def room_input(b, k, z):
+        if k not in room_inputs:  # once per step: the zones of step k share the terms
+            room_inputs[k] = ahu.room_input(flows(b, k), rooms(b, k), b.d[k, T_OUT])
+        return b.v[k, z] == room_inputs[k][z]
 
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
-        if k not in room_inputs:  # once per step: the rows of step k share the terms
-            room_inputs[k] = ahu.room_input(flows(b, k), rooms(b, k), b.d[k, T_OUT])
-        v = room_inputs[k]
         rhs = (
             sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
-            + sum(B[i, z] * v[z] for z in range(m) if B[i, z] != 0.0)
+            + sum(B[i, z] * b.v[k, z] for z in range(m) if B[i, z] != 0.0)
             + b.w[k, i]
         )
         if H is not None:
@@ -141,6 +152,8 @@ TIME_FIRST_INDEX = frozenset(
         "billed",
         "demand_peak",
         "qh",
+        "v",
+        "room_input",
         "invcoph",
         "invcopc",
     }
@@ -546,6 +559,9 @@ def start_values(
         # the measured SOC first (the constraint holds it there)
         out["soc"] = np.concatenate([[soc0], np.clip(soc[1:], bat.soc_min, bat.soc_max)])
         out.update(bat.start_values(np.asarray(pb, dtype=float)))
+    rooms = out["x"][:W, st.thermal.zone_index]
+    t_out = np.asarray(data.disturbances, dtype=float)[:, T_OUT]
+    out["v"] = np.asarray(st.air_handler.smoothed().room_input(out["u"], rooms, t_out), float)
     if grid is None:
         fan, chiller = hvac_powers(st, out["u"], out["x"], data.disturbances)
         grid = net_power_kw(st, data, out, fan + chiller + heating_power_kw(st, out, data))

@@ -27,6 +27,12 @@ against the c7c09d2 traces with the others left out:
 - the battery's terminal rule (default: end at soc_initial): smoke and smoke+perfect no
   longer run the battery down at the 17:00 peak (cost 0.025 → 0.254 USD), two-zone ends at
   SOC 0.30 instead of 0.20; the cases whose battery starts at its floor are unchanged by it.
+Three recorded again at the commit that made the NL-EMPC's room input v = u ∘ (T_sa − y) a
+variable defined by its own constraint (the same NLP, with the bilinear term no longer
+repeated in every dynamics row): Ipopt's path through the non-convex program changed.
+two-zone: the same trace to 3e-5 kW, 1,472 → 1,131 iterations; smoke: 2.9e-4 kW of
+chiller heat at two steps; paper-occupancy-1: another local optimum from 09:15 on
+(battery power up to 2.3 kW apart at a step, the day 1.3883 → 1.3853 USD).
 Hence: closed-loop numbers to 1e-4 (K, kg/s, kW, SOC, currency) absolute plus 1e-9 relative,
 the objective to 2e-3 relative, and the run's total Ipopt iterations to 15 %.
 """
