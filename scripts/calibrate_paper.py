@@ -101,7 +101,7 @@ PV_ABSORB_MARGIN = 1.02
 # The bounds of every fitted or chosen value (tests/integration/test_paper_calibrated.py
 # reads them); see scenarios/paper-calibrated/README.md for the reasons.
 BOUNDS: dict[str, tuple[float, float]] = {
-    "room_scale": (0.02, 0.2),  # UA 72-715 W/K: an 84 m2 office room, light to leaky
+    "room_scale": (0.02, 0.2),  # room-outdoor UA 82-821 W/K (205 at 0.05): an 84 m2 room
     "price_low_per_kwh": (0.05, 0.15),
     "price_mid_per_kwh": (0.08, 0.30),
     "price_peak_per_kwh": (0.10, 0.40),
@@ -122,7 +122,9 @@ def price_of_hour(h: np.ndarray) -> np.ndarray:
     """Return the TOU price of each local hour of the day [USD/kWh]."""
     h = np.mod(h, 24.0)
     p = TARIFF_PER_KWH
-    return np.where((h >= 7) & (h < 17), p["mid"], np.where((h >= 17) & (h < 21), p["peak"], p["low"]))
+    return np.where(
+        (h >= 7) & (h < 17), p["mid"], np.where((h >= 17) & (h < 21), p["peak"], p["low"])
+    )
 
 
 def sun_step_means(h: np.ndarray) -> np.ndarray:
@@ -325,8 +327,10 @@ def price_sums(pattern: int) -> tuple[float, float, float]:
     h = hour_of_step(96)
     p = price_of_hour(h) * STEP_H
     day = day_of_hour(h)
-    return float((p * day).sum()), float((p * (1 - day)).sum()), float(
-        (p * occupied_of_hour(h, pattern)).sum()
+    return (
+        float((p * day).sum()),
+        float((p * (1 - day)).sum()),
+        float((p * occupied_of_hour(h, pattern)).sum()),
     )
 
 
@@ -424,7 +428,7 @@ def calibrate(out: Path, *, figures: bool = True) -> dict[str, Any]:
         # loads: the HVAC cost as measured now; PV: scale α by the mean PV saving's error
         h1 = costs[(1, "loads")] - _inflexible_cost(1, params)
         h2 = costs[(2, "loads")] - _inflexible_cost(2, params)
-        saving = np.mean([costs[(p, "battery")] - costs[(p, "pv")] for p in PATTERNS])
+        saving = float(np.mean([costs[(p, "battery")] - costs[(p, "pv")] for p in PATTERNS]))
         params["pv_alpha_max"] = _r(params["pv_alpha_max"] * pv_saving / saving)
         fit_loads(h1, h2, params, TABLE_I[(1, "loads")], TABLE_I[(2, "loads")])
 
