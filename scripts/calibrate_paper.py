@@ -27,8 +27,8 @@ forecast error N(0, variance 2), seed 7), in stages that each have few parameter
    PV are corrected once from the residuals (linear in them) if any is above 1 %.
 
 Everything is deterministic (seeded noise, Ipopt from the same start), so a rerun from
-scratch writes the same files. It runs the closed loops one at a time: about 15 paper
-days, some 60-90 s on one core. scenarios/paper-calibrated/README.md states every value,
+scratch writes the same files. It runs the closed loops one at a time: 11 paper days,
+38-50 s on one core (2026-12-16). scenarios/paper-calibrated/README.md states every value,
 its source and bounds; fit.json holds the fitted values, bounds and residuals.
 """
 
