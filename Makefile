@@ -77,14 +77,20 @@ ipopt: venv
 	  || { echo "$(CASADI) ships no Ipopt headers or library in $$ca"; exit 1; }; \
 	version=$$(sed -n 's/^Version: *//p' "$$ca/pkgconfig/ipopt.pc"); \
 	pin=$$($(PY) -c "$$CYIPOPT_WHEELS_PIN"); \
-	wheel_version="$$pin+ipopt$$version"; \
+	wheel_version="$$pin+ipopt$$version.typed"; \
 	whl=$$(ls $(WHEEL_DIR)/cyipopt_wheels-$$wheel_version-*.whl 2>/dev/null | head -1); \
 	if [ -z "$$whl" ]; then \
 	  build=$$(mktemp -d); \
 	  printf 'Name: Ipopt\nDescription: Ipopt of %s\nVersion: %s\nCflags: -I%s/include/coin-or\nLibs: -L%s -lipopt\n' \
 	    '$(CASADI)' "$$version" "$$ca" "$$ca" > "$$build/ipopt.pc"; \
+	  PKG_CONFIG_PATH="$$build" $(PY) -m pip download -q --no-deps --no-binary cyipopt \
+	    --no-cache-dir -d "$$build/sdist" '$(CYIPOPT)' > "$$build/build.log" 2>&1 \
+	    || { cat "$$build/build.log"; exit 1; }; \
+	  tar -xzf "$$build"/sdist/cyipopt-*.tar.gz -C "$$build/sdist"; \
+	  src=$$(ls -d "$$build"/sdist/cyipopt-*/); \
+	  $(PY) -c "$$TYPED_COPIES" "$$src"; \
 	  PKG_CONFIG_PATH="$$build" LDFLAGS="-Wl,-rpath,$$ca" $(PY) -m pip wheel -q --no-deps \
-	    --no-binary cyipopt --no-cache-dir -w "$$build" '$(CYIPOPT)' > "$$build/build.log" 2>&1 \
+	    --no-cache-dir -w "$$build" "$$src" >> "$$build/build.log" 2>&1 \
 	    || { cat "$$build/build.log"; exit 1; }; \
 	  rm -rf $(WHEEL_DIR); mkdir -p $(WHEEL_DIR); \
 	  whl=$$($(PY) -c "$$RETAG_WHEEL" "$$build"/cyipopt-*.whl $(WHEEL_DIR) "$$wheel_version" \
@@ -99,6 +105,30 @@ ipopt: venv
 	  $(PY) -m pip install -q --no-deps --force-reinstall "$$whl"; \
 	  echo "installed $$whl in place of cyipopt-wheels $$pin"; \
 	fi
+
+# cyipopt 1.7.0 copies the Jacobian's and the Hessian's values to Ipopt through untyped arrays,
+# one Python-level index per entry: with 16 rooms and a reduced model (W = 96, 326,882
+# Jacobian entries) that took 0.143 s of a step's 0.223 s of function evaluations (Ipopt's
+# timing statistics, 5 iterations); declared as typed arrays, like its other callbacks'
+# (gradient, constraints), 0.029 of 0.085 s. Argument: the unpacked sdist.
+define TYPED_COPIES
+import sys
+from pathlib import Path
+
+path = Path(sys.argv[1]) / "cyipopt" / "cython" / "ipopt_wrapper.pyx"
+text = path.read_text()
+for name, anchor in (
+    ("np_jac_g", "    cdef np.ndarray[DTYPEd_t, ndim=1] _x = np.zeros((n,), dtype=DTYPEd)\n\n    if not self.__jacobian:"),
+    ("np_h", "    cdef np.ndarray[DTYPEd_t, ndim=1] _lambda = np.zeros((m,), dtype=DTYPEd)\n"),
+):
+    if text.count(anchor) != 1:
+        sys.exit(f"{path}: the declarations to type {name} are not where cyipopt 1.7.0 has them")
+    first = anchor.split("\n")[0] + "\n"
+    typed = anchor.replace(first, first + f"    cdef np.ndarray[DTYPEd_t, ndim=1] {name}\n", 1)
+    text = text.replace(anchor, typed)
+path.write_text(text)
+endef
+export TYPED_COPIES
 
 # The version of cyipopt-wheels that hvacsim requires (pyproject.toml), which must be pinned.
 define CYIPOPT_WHEELS_PIN

@@ -173,7 +173,7 @@ def test_doctor():
     if list((Path(sys.prefix) / "lib" / "hvacsim-wheels").glob("*.whl")):
         assert info["fast_build_in_use"] is True
         assert info["ipopt_version"] == "3.14.19"
-        assert metadata.version("cyipopt-wheels") == "1.7.0.dev0+ipopt3.14.19"
+        assert metadata.version("cyipopt-wheels") == "1.7.0.dev0+ipopt3.14.19.typed"
 
 
 @pytest.mark.parametrize("extra", [b"", b"\0"])
