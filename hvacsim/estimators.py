@@ -22,9 +22,10 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 
 from hvacsim.physics import rc_network
+from hvacsim.physics.reduction import Reduction
 from hvacsim.system import Control, StepData, Structure
 
-__all__ = ["Estimator", "FullStateEstimator", "KalmanFilter"]
+__all__ = ["Estimator", "FullStateEstimator", "KalmanFilter", "ReducedStateEstimator"]
 
 
 @runtime_checkable
@@ -72,6 +73,49 @@ class FullStateEstimator:
         """Nothing to restore."""
 
 
+class ReducedStateEstimator:
+    """Another estimator's node temperatures mapped into a reduced model's states.
+
+    With ``controller.reduction`` the controller predicts with fewer states than the
+    network has (:mod:`hvacsim.physics.reduction`); its initial state is the projection
+    P x of the full estimate x, whose first entries are the rooms as estimated.
+
+    Parameters
+    ----------
+    inner
+        The estimator of the full network's node temperatures.
+    reduction
+        The reduction (its ``projection`` and the full network's node names).
+    """
+
+    def __init__(self, inner: Estimator, reduction: Reduction) -> None:
+        self.inner = inner
+        self.reduction = reduction
+
+    def estimate(self, data: StepData) -> np.ndarray:
+        """Return the reduced state of the inner estimate [°C for the rooms]."""
+        full = self.inner.estimate(data)
+        n = len(self.reduction.full_node_names)
+        if full.shape != (n,):
+            raise ValueError(
+                f"the estimate has {full.size} node temperatures; the reduced model was made "
+                f"from a network of {n} nodes"
+            )
+        return self.reduction.initial_state(full)
+
+    def applied(self, control: Control, data: StepData) -> None:
+        """Tell the inner estimator."""
+        self.inner.applied(control, data)
+
+    def checkpoint(self) -> dict[str, np.ndarray]:
+        """Return the inner estimator's checkpoint."""
+        return self.inner.checkpoint()
+
+    def restore(self, saved: dict[str, np.ndarray]) -> None:
+        """Restore the inner estimator."""
+        self.inner.restore(saved)
+
+
 class KalmanFilter:
     """A Kalman filter of the node temperatures on the controller's RC model.
 
@@ -88,6 +132,11 @@ class KalmanFilter:
         q, standard deviation of the model's error in one step, every node [K].
     measurement_std_k
         r, standard deviation of a room temperature measurement's error [K].
+    uniform_state
+        The model's state of a building at 1 °C everywhere (for a reduced model, its
+        projection of the full network's; None: every state 1, the nodes of a full
+        network). The first estimate without ``initial_temps_c`` is the mean of the
+        first measured room temperatures times this.
     """
 
     def __init__(
@@ -97,6 +146,7 @@ class KalmanFilter:
         initial_std_k: float = 2.0,
         process_std_k: float = 0.05,
         measurement_std_k: float = 0.1,
+        uniform_state: np.ndarray | None = None,
     ) -> None:
         th = structure.thermal
         self.st = structure
@@ -104,6 +154,7 @@ class KalmanFilter:
         self.q = process_std_k**2 * np.eye(n)
         self.r = measurement_std_k**2 * np.eye(m)
         self._initial = None if initial_temps_c is None else np.array(initial_temps_c, float)
+        self._uniform = np.ones(n) if uniform_state is None else np.array(uniform_state, float)
         self._p0 = initial_std_k**2 * np.eye(n)
         self.x: np.ndarray | None = None  # the estimate after the last update [°C]
         self.p = self._p0.copy()  # its error covariance [K²]
@@ -118,11 +169,7 @@ class KalmanFilter:
         th = self.st.thermal
         y = np.asarray(data.measurement.room_temps_c, dtype=float)
         if self.x is None:
-            prior = (
-                np.full(len(th.node_names), float(np.mean(y)))
-                if self._initial is None
-                else self._initial
-            )
+            prior = float(np.mean(y)) * self._uniform if self._initial is None else self._initial
             p_prior = self._p0
         else:
             if self._pending is None:

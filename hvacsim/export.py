@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from hvacsim.controllers import prediction_structure
+from hvacsim.controllers import prediction_model
 from hvacsim.profiles import DISTURBANCE_COLUMNS
 from hvacsim.scenario import Scenario
 from hvacsim.simulate import ClosedLoop
@@ -49,10 +49,12 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         loop.advance()
     data = loop.forecast()
     decision = loop.controller.step(data)
-    st = prediction_structure(scenario, loop.structure)  # A, B, E as the MPC predicts
+    st, reduced = prediction_model(scenario, loop.structure)  # A, B, E as the MPC predicts
     th = st.thermal
     bat = st.battery
     x0 = data.measurement.node_temps_c
+    if reduced is not None and x0 is not None:  # the reduced model's initial state
+        x0 = reduced.initial_state(x0)
     return {
         "scenario": scenario.name,
         "step": step,

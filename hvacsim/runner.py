@@ -516,7 +516,7 @@ def _run(
                 row = trace_row(rec, loop)
                 tw.append(row)
                 if rec.step == 0:
-                    _write_plan(out, loop, list(loop.structure.thermal.node_names), zones)
+                    _write_plan(out, loop, plan_node_names(loop), zones)
                 results.write_checkpoint(out, loop.checkpoint())
                 if rec.decision.failed:
                     log.warning("step %d: %s", rec.step, rec.decision.status)
@@ -648,6 +648,16 @@ def _restore(loop: ClosedLoop, saved: dict[str, np.ndarray], out: Path) -> None:
             f"the checkpoint does not fit this run's plant and controller ({why}); " + again,
             file=str(path),
         ) from None
+
+
+def plan_node_names(loop: ClosedLoop) -> list[str]:
+    """Return the names of a plan's temperatures: the states of the controller's model.
+
+    A controller that predicts with a model of its own says so by ``model_node_names``
+    (:class:`~hvacsim.controllers.nl_empc.RecedingHorizonMPC`); otherwise the plant's nodes.
+    """
+    names = getattr(loop.controller, "model_node_names", None)
+    return list(loop.structure.thermal.node_names if names is None else names)
 
 
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:

@@ -1362,6 +1362,40 @@ class EstimatorConfig(_Model):
     )
 
 
+class ReductionConfig(_Model):
+    """A reduced-order prediction model for the MPC (docs/model.md, Reduced-order models).
+
+    The plant keeps the full network; the controller predicts with fewer states. Give
+    the error bound to meet (the lowest order meeting it is taken) or the order itself.
+    """
+
+    method: Literal["balanced-truncation"] = Field(
+        default="balanced-truncation",
+        description="balanced-truncation: the states most excited by the inputs and most "
+        "seen in the rooms, the rooms kept as states (hvacsim.physics.reduction)",
+    )
+    tolerance_k: PosFloat | None = Field(
+        default=None,
+        description="bound on the rooms' prediction error over the window for inputs within "
+        "their stated ranges [K]; the lowest order that meets it is taken",
+    )
+    order: int | None = Field(
+        default=None,
+        ge=1,
+        description="the reduced model's states (at least the zones) instead of tolerance_k",
+    )
+
+    @model_validator(mode="after")
+    def _one_of(self) -> ReductionConfig:
+        if (self.tolerance_k is None) == (self.order is None):
+            raise KeyedError(
+                "tolerance_k",
+                "give exactly one of tolerance_k (an error bound in K, e.g. 0.05) and order "
+                "(a number of states)",
+            )
+        return self
+
+
 class EnergyPlusReference(_Model):
     """A building model that the EnergyPlus package ships, by name."""
 
@@ -1505,6 +1539,11 @@ class ControllerConfig(_Model):
         description="MPC kinds: the building the controller predicts with, e.g. one "
         "identified from data (ControllerModelConfig); null: the plant's own",
     )
+    reduction: ReductionConfig | None = Field(
+        default=None,
+        description="MPC kinds: predict with a reduced-order model of the building's network "
+        "(ReductionConfig); null: the full network",
+    )
 
     @model_validator(mode="after")
     def _model_needs_an_mpc(self) -> ControllerConfig:
@@ -1513,6 +1552,12 @@ class ControllerConfig(_Model):
             raise KeyedError(
                 "model",
                 "controller.model applies to the MPC kinds (nl-empc, linear-mpc); the "
+                "thermostat predicts nothing",
+            )
+        if self.reduction is not None and self.kind == "thermostat":
+            raise KeyedError(
+                "reduction",
+                "controller.reduction applies to the MPC kinds (nl-empc, linear-mpc); the "
                 "thermostat predicts nothing",
             )
         return self
@@ -1593,6 +1638,26 @@ class Scenario(_Model):
             what = f"the run ({t.duration}) with its last window ({self.controller.horizon})"
         t.check_years(span, "controller.horizon", what, start_key="time.start")
         t.check_offsets(span, start_key="time.start")
+        return self
+
+    @model_validator(mode="after")
+    def _reduction_order(self) -> Scenario:
+        red, zones = self.controller.reduction, len(self.building.zones)
+        if red is None or red.order is None:
+            return self
+        if red.order < zones:
+            raise KeyedError(
+                "controller.reduction.order",
+                f"controller.reduction.order ({red.order}) is below the building's {zones} "
+                "zones: the reduced model keeps each zone's room as a state",
+            )
+        nodes = len(self.building.nodes)
+        if self.controller.model is None and red.order > nodes:
+            raise KeyedError(
+                "controller.reduction.order",
+                f"controller.reduction.order ({red.order}) exceeds the {nodes} nodes of the "
+                "building's network: a reduced model has fewer states than the network",
+            )
         return self
 
     @model_validator(mode="after")

@@ -29,6 +29,10 @@ API: list[tuple[str, list[str] | None]] = [
     ("hvacsim.controllers.linear_mpc", ["LinearMPC"]),
     ("hvacsim.controllers.thermostat", ["Thermostat", "ThermostatLaw"]),
     ("hvacsim.estimators", None),
+    (
+        "hvacsim.physics.reduction",
+        ["InputRanges", "Reduction", "reduce_model", "balanced_truncation"],
+    ),
     ("hvacsim.forecasts", ["WhiteForecastError", "AR1ForecastError"]),
     ("hvacsim.components", None),
     ("hvacsim.mpc.solver", ["IpoptSolver", "SolveResult"]),

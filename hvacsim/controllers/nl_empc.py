@@ -85,6 +85,15 @@ class RecedingHorizonMPC:
         self._models: dict[int, tuple[Structure, object]] = {}
         self._previous: Plan | None = None  # last plan actually followed
 
+    @property
+    def model_node_names(self) -> tuple[str, ...]:
+        """The states of the model the controller predicts with, its plans' temperatures.
+
+        The plant's nodes, another network's (``controller.model``) or a reduced model's
+        rooms and modes (``controller.reduction``).
+        """
+        return self.base.thermal.node_names
+
     def _guess(self, horizon: int) -> Plan | None:
         """Return the previous plan shifted by one step and fitted to ``horizon``."""
         if self.warm_start and self._previous is not None:

@@ -56,14 +56,13 @@ def one_step_predictions(scenario: Scenario, trace: pd.DataFrame) -> pd.DataFram
     ValueError
         If the controller has no model (the thermostat).
     """
-    from hvacsim.controllers import make_estimator, prediction_structure
+    from hvacsim.controllers import predictive_parts
     from hvacsim.simulate import structure_of
 
     if scenario.controller.kind == "thermostat":
         raise ValueError("the thermostat predicts nothing: no one-step prediction")
     structure = structure_of(scenario)
-    model = prediction_structure(scenario, structure)
-    estimator = make_estimator(scenario, model)
+    model, estimator = predictive_parts(scenario, structure)
     zones = list(structure.thermal.zone_names)
     nodes = list(model.thermal.node_names)
     rooms = _rows(trace, "temp_", zones, "_c")

@@ -2,8 +2,9 @@
 
 Decision variables over the window k = 0…W−1 (states j = 0…W):
 node temperatures x[j, i], supply-air flows u[k, z], each zone's room input
-v[k, z] = u (T_sa − y) (defined by a constraint, so that the dynamics are linear), battery power (net ``pb`` for
-model "paper", ``pch``/``pdis`` for "split"), SOC soc[j], curtailed PV, purchased
+v[k, z] = u (T_sa − y) (defined by a constraint, so that the dynamics are linear),
+battery power (net ``pb`` for model "paper", ``pch``/``pdis`` for "split"), SOC soc[j],
+curtailed PV, purchased
 grid power, comfort slack s[j, z] ≥ 0 and, where some zone has a heat pump, its thermal
 power qh[k, z] ∈ [0, Q_h,max,z] (0 for a zone without one). The dynamics keep the bilinear
 term u∘(T_s − y) and the cubic fan power: the program is solved as an NLP.

@@ -515,3 +515,18 @@
 - file: thermostat-heating-gain-without-heat-pump.yaml
   fragment: 'applies to zones with a heat pump, and no zone has one'
   key: 'controller.thermostat.heating_gain_per_k'
+- file: controller-reduction-order-below-zones.yaml
+  fragment: "controller.reduction.order (1) is below the building's 2 zones"
+  key: 'controller.reduction.order'
+- file: controller-reduction-order-above-nodes.yaml
+  fragment: "exceeds the 7 nodes of the building's network"
+  key: 'controller.reduction.order'
+- file: controller-reduction-order-and-tolerance.yaml
+  fragment: "give exactly one of tolerance_k"
+  key: 'controller.reduction.tolerance_k'
+- file: controller-reduction-thermostat.yaml
+  fragment: "controller.reduction applies to the MPC kinds"
+  key: 'controller.reduction'
+- file: controller-reduction-tolerance-zero.yaml
+  fragment: "Input should be greater than 0"
+  key: 'controller.reduction.tolerance_k'
