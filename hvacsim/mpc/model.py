@@ -41,7 +41,7 @@ T_OUT, SOLAR, GAIN = 0, 1, 2
 def build_model(st: Structure) -> pyo.ConcreteModel:
     """Build the model's structure; data enter through variables held by equal bounds."""
     th = st.thermal
-    n, m = len(th.node_names), len(th.zone_names)
+    m = len(th.zone_names)
     room = th.zone_index
     A, B, H = th.a, th.b, th.h
     ahu = st.air_handler.smoothed()  # the coil's max(0, ·) made differentiable
@@ -76,15 +76,21 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
             room_inputs[k] = ahu.room_input(flows(b, k), rooms(b, k), b.d[k, T_OUT])
         return b.v[k, z] == room_inputs[k][z]
 
+    # each row's nonzero coefficients as Python floats: a numpy float times a Pyomo variable
+    # goes through numpy's ufunc dispatch, 3.6 of the 5.6 s that built the dynamics of 16
+    # rooms on a reduced model of 48 states (W = 96)
+    a_rows, b_rows = _nonzero_rows(A), _nonzero_rows(B)
+    h_rows = None if H is None else _nonzero_rows(H)
+
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
         rhs = (
-            sum(A[i, j] * b.x[k, j] for j in range(n) if A[i, j] != 0.0)
-            + sum(B[i, z] * b.v[k, z] for z in range(m) if B[i, z] != 0.0)
+            sum(a * b.x[k, j] for j, a in a_rows[i])
+            + sum(c * b.v[k, z] for z, c in b_rows[i])
             + b.w[k, i]
         )
-        if H is not None:
-            rhs = rhs + sum(H[i, z] * b.qh[k, z] for z in range(m) if H[i, z] != 0.0)
+        if h_rows is not None:
+            rhs = rhs + sum(c * b.qh[k, z] for z, c in h_rows[i])
         return b.x[k + 1, i] == rhs
 
     @mdl.Expression(mdl.K)
@@ -159,6 +165,11 @@ TIME_FIRST_INDEX = frozenset(
         "invcopc",
     }
 )
+
+
+def _nonzero_rows(matrix: np.ndarray) -> list[list[tuple[int, float]]]:
+    """Each row's nonzero entries as (column, Python float) pairs, in column order."""
+    return [[(j, float(v)) for j, v in enumerate(row) if v != 0.0] for row in matrix]
 
 
 def add_heating(mdl: pyo.ConcreteModel, st: Structure) -> None:
