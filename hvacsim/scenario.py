@@ -1257,7 +1257,7 @@ class SolverConfig(_Model):
         "update its data in place each step (false: Pyomo writes the model out every solve)",
     )
 
-    @field_validator("options", "warm_options", mode="before")
+    @field_validator("options", "warm_options", "cold_options", mode="before")
     @classmethod
     def _yes_no(cls, value: Any) -> Any:
         """Ipopt's yes/no options: YAML reads an unquoted ``yes`` as true."""
@@ -1272,6 +1272,13 @@ class SolverConfig(_Model):
         description="cyipopt only: Ipopt options added to a solve that starts from the last "
         "solution's multipliers shifted one step (controller.warm_start); null: hvacsim's "
         "defaults (mu_init, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
+    )
+    cold_options: IpoptOptions = Field(
+        default_factory=dict,
+        description="cyipopt only: Ipopt options added to a solve that has no multipliers to "
+        "start from (a run's first step, a step after one with no plan, every step with "
+        "warm_start false), e.g. {tol: 1.0e-4}: a coarser first solve, which the "
+        "warm-started steps after it refine; {}: none",
     )
 
 

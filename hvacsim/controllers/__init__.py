@@ -229,10 +229,11 @@ def configured_solver(scenario: Scenario, extra_options: dict | None = None) -> 
             {**(extra_options or {}), **cfg.options},
             reuse_nlp=cfg.reuse_nlp,
             warm_options=cfg.warm_options,
+            cold_options=cfg.cold_options,
         )
     except SolverOptionError as exc:
-        where = "warm_options" if cfg.warm_options and exc.name in cfg.warm_options else "options"
-        given = exc.name in cfg.options or where == "warm_options"
+        where = exc.group
+        given = exc.name in cfg.options or where != "options"
         key = f"controller.solver.{where}.{exc.name}" if given else "controller.solver"
         raise ScenarioError(str(exc), key=key) from None
 

@@ -181,6 +181,8 @@ class SolverOptionError(HvacsimError, ValueError):
 
     def __init__(self, name: str, message: str) -> None:
         self.name = name
+        # which of the solver's option sets holds it: options, warm_options or cold_options
+        self.group = "options"
         super().__init__(message)
 
 
@@ -323,7 +325,12 @@ class SolveResult:
 
 
 class IpoptSolver:
-    """Ipopt in process ('cyipopt') or through an executable ('ipopt')."""
+    """Ipopt in process ('cyipopt') or through an executable ('ipopt').
+
+    ``options`` apply to every solve; ``warm_options`` are added to a solve that starts from
+    the last solution's multipliers shifted one step (``warm_duals``), ``cold_options`` to
+    one that has no multipliers to start from (cyipopt only).
+    """
 
     def __init__(
         self,
@@ -331,12 +338,15 @@ class IpoptSolver:
         options: dict | None = None,
         reuse_nlp: bool = True,
         warm_options: dict | None = None,
+        cold_options: dict | None = None,
     ) -> None:
         self.name = name
         self.options = {**BASE_OPTIONS, **(options or {})}
         self.reuse_nlp = reuse_nlp
         # options added to a solve that starts from shifted multipliers (see warm_duals)
         self.warm_options = dict(WARM_OPTIONS if warm_options is None else warm_options)
+        # options added to a solve with no multipliers to start from (a coarser first solve)
+        self.cold_options = dict(cold_options or {})
         self.warm_duals = False  # set by a controller that shifts its last solution
         if name == "cyipopt":
             ensure_pynumero()
@@ -347,11 +357,21 @@ class IpoptSolver:
                     f"cyipopt could not be imported ({exc}); run `make install`, which "
                     "installs it and builds it against CasADi's Ipopt"
                 ) from None
-            self.options = check_ipopt_options(self.options)
-            self.warm_options = check_ipopt_options(self.warm_options)
-            # each option is checked alone above; a warm solve uses both sets together
-            together = {**self.options, **self.warm_options}
-            _try_options(together, ", ".join(together))
+            for group in ("options", "warm_options", "cold_options"):
+                try:
+                    setattr(self, group, check_ipopt_options(getattr(self, group)))
+                except SolverOptionError as exc:
+                    exc.group = group
+                    raise
+            # each option is checked alone above; a warm (cold) solve uses two sets together
+            for group in ("warm_options", "cold_options"):
+                together = {**self.options, **getattr(self, group)}
+                try:
+                    _try_options(together, ", ".join(together))
+                except SolverOptionError as exc:
+                    if exc.name in getattr(self, group):  # else the sets together: no one key
+                        exc.group = group
+                    raise
         elif name == "ipopt":
             self._solver = pyo.SolverFactory("ipopt")
             if not self._solver.available(exception_flag=False):
@@ -390,7 +410,7 @@ class IpoptSolver:
             if session is None:
                 session = NlpSession(mdl)
             if not (self.warm_duals and session.duals is not None):
-                return session.solve(self.options, data, start)
+                return session.solve({**self.options, **self.cold_options}, data, start)
             warm_opts = {**self.options, **self.warm_options}
             warm = session.solve(warm_opts, data, start, warm_duals=True)
             if warm.usable:

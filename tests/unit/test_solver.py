@@ -145,8 +145,29 @@ def test_a_refused_option_is_a_scenario_error_naming_its_key(scenarios_dir):
     for override, key in [
         ("controller.solver.options={tol: -1}", "controller.solver.options.tol"),
         ("controller.solver.warm_options={mu_init: 0}", "controller.solver.warm_options.mu_init"),
+        ("controller.solver.cold_options={tol: -1}", "controller.solver.cold_options.tol"),
     ]:
         sc = load_scenario(scenarios_dir / "smoke.yaml", [override])
         with pytest.raises(ScenarioError) as err:
             make_controller(sc, structure_of(sc))
         assert err.value.key == key
+
+
+def test_cold_options_apply_to_a_solve_without_multipliers_only(scenarios_dir):
+    """The first step's solve stops at the cold tolerance, the warm-started ones do not.
+
+    With tol 1e-2 for the cold solve, Ipopt's first (cold) solve stops in fewer iterations
+    than the same solve at the configured 1e-8; the second step, warm-started, runs with
+    the configured options in both runs.
+    """
+    from hvacsim.simulate import ClosedLoop
+
+    its = {}
+    for cold in ("{}", "{tol: 1.0e-2}"):
+        sc = load_scenario(scenarios_dir / "smoke.yaml", [f"controller.solver.cold_options={cold}"])
+        loop = ClosedLoop(sc)
+        first = loop.advance().decision
+        second = loop.advance().decision
+        assert second.status == "optimal"
+        its[cold] = (first.iterations, first.objective)
+    assert its["{tol: 1.0e-2}"][0] < its["{}"][0]
