@@ -384,7 +384,8 @@ def reduce_model(
         As :func:`balanced_truncation`.
     order
         The order; None: the lowest from the number of zones up whose
-        :attr:`Reduction.bound_k` is at most ``tolerance_k``.
+        :attr:`Reduction.bound_k` is at most ``tolerance_k``, found by bisection (the
+        bound falls as the order grows).
     tolerance_k
         The bound to meet [K] when ``order`` is None.
 
@@ -406,10 +407,23 @@ def reduce_model(
     if order is not None:
         return _truncate(full, order, factors, hsv)
     n, m = len(model.node_names), len(model.zone_names)
-    for r in range(m, n):
-        if hsv[r - 1] <= SINGULAR_FLOOR * hsv[0]:
-            break
-        red = _truncate(full, r, factors, hsv)
-        if tolerance_k is not None and red.bound_k <= tolerance_k:
-            return red
-    return _rooms_first(full, hsv)
+    # orders whose states all matter; the bound falls with the order: bisect
+    top = m + int(np.count_nonzero(hsv[m - 1 : n - 1] > SINGULAR_FLOOR * hsv[0]))
+    tried: dict[int, Reduction] = {}
+
+    def meets(r: int) -> bool:
+        if r not in tried:
+            tried[r] = _truncate(full, r, factors, hsv)
+        return tried[r].bound_k <= tol
+
+    tol = float(tolerance_k)  # type: ignore[arg-type]
+    if top <= m or not meets(top - 1):
+        return _rooms_first(full, hsv)
+    lo, hi = m, top - 1  # the lowest order that meets the tolerance lies in [lo, hi]
+    while lo < hi:
+        mid = (lo + hi) // 2
+        if meets(mid):
+            hi = mid
+        else:
+            lo = mid + 1
+    return tried[lo] if lo in tried else _truncate(full, lo, factors, hsv)
