@@ -45,6 +45,7 @@ __all__ = [
     "Reduction",
     "balanced_truncation",
     "error_bound_k",
+    "hankel_singular_values",
     "reduce_model",
 ]
 

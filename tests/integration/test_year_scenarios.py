@@ -52,3 +52,25 @@ def test_the_heat_pump_covers_the_design_loss(scenarios):
     # 6.8 kW at 21 °C indoors and -20 °C outdoors; the 9 kW heat pump covers it
     assert ua_w_k * 41 / 1e3 == pytest.approx(6.84, abs=0.01)
     assert sc.building.zones["room"].heating.capacity_kw == 9.0
+
+
+def test_the_five_room_year_is_the_generator_s_row_with_heat_pumps():
+    from hvacsim.generators import row_of_rooms
+    from hvacsim.scenario import validate_data
+
+    sc = load_scenario(YEAR / "row-of-five-rooms.yaml")
+    gen = validate_data(row_of_rooms(5))
+    assert sc.building.nodes == gen.building.nodes
+    assert sc.building.resistances_k_per_w == gen.building.resistances_k_per_w
+    assert sc.battery == gen.battery and sc.pv == gen.pv and sc.tariff == gen.tariff
+    for name, zone in sc.building.zones.items():
+        assert zone.heating is not None and zone.heating.capacity_kw == 9.0
+        assert zone.model_dump(exclude={"heating"}) == gen.building.zones[name].model_dump(
+            exclude={"heating"}
+        )
+    assert sc.time.n_steps == 365 * 96
+    assert (
+        sc.weather.model_dump()
+        == load_scenario(YEAR / "chicago-heat-pump.yaml").weather.model_dump()
+    )
+    assert sc.controller.reduction is not None and sc.controller.reduction.tolerance_k == 0.05
