@@ -107,15 +107,27 @@ def prediction_model(
     Raises
     ------
     ScenarioError
-        If ``controller.reduction.order`` exceeds the network's states.
+        If ``controller.reduction.order`` exceeds the network's states, or
+        ``controller.model``'s network has other nodes than the plant's and the estimator
+        is the full-state one.
     """
     model = scenario.controller.model
     if model is not None:  # controller.model: the identified building's network
+        from hvacsim.errors import ScenarioError
         from hvacsim.identify.model import model_network
 
         thermal = rc_network.discretise(
             model_network(model.building, scenario.building), structure.thermal.dt_s
         )
+        plant_nodes = structure.thermal.node_names
+        if thermal.node_names != plant_nodes and scenario.controller.estimator.kind == "full-state":
+            raise ScenarioError(
+                f"controller.model's network has the nodes {list(thermal.node_names)}, not the "
+                f"plant's {list(plant_nodes)}: the full-state estimator takes the plant's "
+                "nodes as the model's; use controller.estimator.kind: kalman, which estimates "
+                "the model's own from the measured rooms",
+                key="controller.estimator.kind",
+            )
         structure = replace(structure, thermal=thermal)
     tol = scenario.controller.prune_below
     if tol != 0:

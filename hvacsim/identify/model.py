@@ -3,9 +3,11 @@
 The file holds a building section (``hvacsim identify``'s identified.yaml, or a scenario
 with a ``building`` key). Its nodes, resistances and c_a make the network the MPC predicts
 with; the zones — their air handlers and heat pumps — stay the scenario's, as the
-equipment is the plant's. The file's zones and nodes must be the scenario's, in the same
-order (plan.csv tabulates the plan under the plant's node names), with numbers of its own:
-the paper-7node template identified on the paper's building, say.
+equipment is the plant's. The file's zones must be the scenario's, in the same order; its
+nodes are its own (a 2R2C network per zone identified on the paper's building, say), and
+plan.csv tabulates the plan under them. A network of other nodes than the plant's needs an
+estimator of its own states (``controller.estimator.kind: kalman``;
+:func:`hvacsim.controllers.prediction_model` says so).
 """
 
 from __future__ import annotations
@@ -39,7 +41,7 @@ def model_network(path: str, plant_building) -> rc_network.ContinuousModel:
     ------
     ScenarioError
         Naming the file and ``controller.model.building``: unreadable, not a valid
-        building section, other zones or nodes than the scenario's.
+        building section, other zones than the scenario's, no node that a heat pump heats.
     """
     from hvacsim.scenario import BuildingConfig, read_yaml, validation_error
 
@@ -61,16 +63,6 @@ def model_network(path: str, plant_building) -> rc_network.ContinuousModel:
             f"its zones {list(model.zones)} are not the scenario's {list(plant_building.zones)}: "
             "the controller commands the plant's zones; expected the same zones in the same "
             "order",
-            file=path,
-            key=KEY,
-        )
-    if list(model.nodes) != list(plant_building.nodes):
-        # plan.csv tabulates the plan's states under the plant's node names
-        # (hvacsim/runner.py, _write_plan), so a network of other nodes cannot be written yet
-        raise ScenarioError(
-            f"its nodes {list(model.nodes)} are not the scenario's {list(plant_building.nodes)}: "
-            "a controller.model must have the plant's nodes, in the same order, with its own "
-            "numbers (a network of other nodes is not supported yet)",
             file=path,
             key=KEY,
         )

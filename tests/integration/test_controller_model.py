@@ -68,15 +68,35 @@ def test_a_model_with_other_numbers_controls_the_plant(tmp_path, smoke_run):
     assert "temp_room_c" in plan.columns
 
 
-def test_a_model_with_other_nodes_is_refused_naming_the_key(tmp_path):
+def test_a_model_of_other_nodes_needs_the_kalman_filter(tmp_path):
     sc = _smoke()
     model = named_template("2r2c", ["room"]).building
     (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
     sc["controller"]["model"] = {"building": "model.yaml"}
     r, _ = _run(tmp_path, sc, "other-nodes")
     assert r.exit_code == 2, r.output
-    assert "key 'controller.model.building'" in r.output and "model.yaml" in r.output
+    assert "key 'controller.estimator.kind'" in r.output and "kalman" in r.output
     assert "Traceback" not in r.output
+
+
+def test_a_model_of_other_nodes_controls_the_plant_and_names_its_states(tmp_path):
+    sc = _smoke()
+    model = named_template("2r2c", ["room"]).building
+    (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
+    sc["controller"]["model"] = {"building": "model.yaml"}
+    sc["controller"]["estimator"] = {"kind": "kalman"}
+    r, out = _run(tmp_path, sc, "other-nodes")
+    assert r.exit_code == 0, r.output
+    trace = pd.read_csv(out / "trace.csv")
+    assert not trace["solver_status"].str.startswith("fallback").any()
+    # the trace keeps the plant's nodes, the plan the model's own
+    plant_nodes = list(sc["building"]["nodes"])
+    assert all(f"temp_{n}_c" in trace.columns for n in plant_nodes)
+    plan = pd.read_csv(out / "plan.csv")
+    temps = [
+        c for c in plan.columns if c.startswith("temp_") and c not in ("temp_min_c", "temp_max_c")
+    ]
+    assert temps == [f"temp_{n}_c" for n in model["nodes"]]
 
 
 def test_a_model_with_other_zones_is_refused(tmp_path):
