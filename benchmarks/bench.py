@@ -43,22 +43,27 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from benchmarks import instrument  # noqa: E402
-from hvacsim.controllers import prediction_structure  # noqa: E402
-from hvacsim.generators import row_of_rooms  # noqa: E402
-from hvacsim.scenario import load_scenario, validate_data  # noqa: E402
-from hvacsim.simulate import ClosedLoop, structure_of, thermal_model  # noqa: E402
+from hvacsim.scenario import load_scenario  # noqa: E402
+from hvacsim.simulate import ClosedLoop  # noqa: E402
 
 PAPER = ROOT / "scenarios" / "paper-occupancy-2.yaml"
 RESULTS = ROOT / "benchmarks" / "results"
 KINDS = ("hvacsim", "do-mpc", "casadi", "casadi-primal")
 HORIZONS = (24, 48, 96, 192)
-ZONES = (1, 4, 16)
+ZONES = (1, 4, 16, 64)
 SCALING_START = "2026-07-15 12:00"  # occupied, hot, mid-price: every constraint in play
 TARGETS = {
     "hvacsim_over_do_mpc": 1.0,
     "hvacsim_over_casadi": 1.5,
     "step_over_ipopt": 1.2,
     "scaling_exponent": 1.1,
+    # 16 to 64 rooms (part 3)
+    "rooms16_step_s": 0.15,
+    "rooms16_first_step_s": 3.0,
+    "rooms16_day_cost_rel": 0.005,
+    "rooms64_step_s": 1.0,
+    "scale_exponent": 1.2,
+    "scale_over_casadi": 1.2,
     "year_wall_s": 1800.0,
     "energyplus_plant_over_controller": 0.10,
 }
@@ -108,7 +113,14 @@ def machine() -> dict:
         "cores": os.cpu_count(),
         "load_average": list(os.getloadavg()),
         "versions": versions,
-        "blas_env": {k: os.environ.get(k) for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")},
+        "blas_env": {
+            k: os.environ.get(k)
+            for k in ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE", "OPENBLAS_NUM_THREADS")
+        },
+        # the cores this process may run on (taskset), where the platform says
+        "cpu_affinity": sorted(os.sched_getaffinity(0))
+        if hasattr(os, "sched_getaffinity")
+        else None,
     }
 
 
@@ -386,60 +398,6 @@ def profile_hvacsim(n_steps: int) -> dict:
 
 
 # ---------------------------------------------------------------------- part 3
-def scaling(horizons, zones, n_steps: int) -> dict:
-    points = []
-    for z in zones:
-        for w in horizons:
-            data = row_of_rooms(
-                z,
-                horizon=f"{w * 15}min",
-                start=SCALING_START,
-                duration=f"{n_steps * 15}min",
-            )
-            scenario = validate_data(data)
-            a_zoh = thermal_model(scenario).a
-            a_pred = prediction_structure(scenario, structure_of(scenario)).thermal.a
-            run = run_loop("hvacsim", scenario)
-            st = run["steps"]
-            warm = st[1:]
-            split0 = st[0]["split"]
-            pt = {
-                "horizon_steps": w,
-                "zones": z,
-                "nodes": 6 * z + 1,
-                "size": w * z,
-                # the ZOH matrix A = e^{A_c τ} is dense: every node couples to every node
-                "a_nonzeros": int(np.count_nonzero(a_zoh)),
-                "a_entries_above_1e-12": int(np.sum(np.abs(a_zoh) > 1e-12 * np.abs(a_zoh).max())),
-                # what the MPC predicts with (controller.prune_below)
-                "a_prediction_nonzeros": int(np.count_nonzero(a_pred)),
-                "steps": len(st),
-                "first_step_s": st[0]["wall_s"],
-                "first_step_build_s": split0["build_model"] + split0["nlp_build"],
-                "first_step_ipopt_s": st[0]["ipopt_time_s"],
-                "first_step_iterations": st[0]["iterations"],
-                "step_wall_s": float(np.median([s["wall_s"] for s in warm])),
-                "controller_step_s": float(np.median([s["solve_time_s"] for s in warm])),
-                "ipopt_time_s": float(np.median([s["ipopt_time_s"] for s in warm])),
-                "iterations": float(np.median([s["iterations"] for s in warm])),
-                "step_wall_per_iteration_s": float(
-                    np.median([s["wall_s"] / max(1, s["iterations"] or 1) for s in warm])
-                ),
-                "split_median_s": {
-                    f: float(np.median([s["split"][f] for s in warm])) for f in instrument.FIELDS
-                },
-                "failed_steps": run["failed_steps"],
-            }
-            points.append(pt)
-            print(
-                f"  W={w:<4} zones={z:<3} first step {pt['first_step_s']:7.2f} s "
-                f"(build {pt['first_step_build_s']:.2f} s)  per step {pt['step_wall_s']:.3f} s  "
-                f"Ipopt {pt['ipopt_time_s']:.3f} s  {pt['iterations']:.0f} it",
-                flush=True,
-            )
-    return {"start": SCALING_START, "steps_per_point": n_steps, "points": points, **fits(points)}
-
-
 def fits(points: list[dict]) -> dict:
     size = np.array([p["size"] for p in points], dtype=float)
     w = np.array([p["horizon_steps"] for p in points], dtype=float)
@@ -468,49 +426,6 @@ def fits(points: list[dict]) -> dict:
     return out
 
 
-def scaling_plot(sc: dict, path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    pts = sc["points"]
-    fig, ax = plt.subplots(figsize=(6.4, 4.6))
-    for z, marker in zip(sorted({p["zones"] for p in pts}), "osD^v", strict=False):
-        sel = sorted((p for p in pts if p["zones"] == z), key=lambda p: p["size"])
-        x = [p["size"] for p in sel]
-        ax.loglog(x, [p["step_wall_s"] for p in sel], marker=marker, label=f"{z} zones: step")
-        ax.loglog(
-            x,
-            [p["ipopt_time_s"] for p in sel],
-            marker=marker,
-            linestyle=":",
-            fillstyle="none",
-            color=ax.lines[-1].get_color(),
-            label=f"{z} zones: Ipopt's own",
-        )
-    f = sc["fit_step_wall_s"]
-    xs = np.geomspace(min(p["size"] for p in pts), max(p["size"] for p in pts), 50)
-    ax.loglog(
-        xs,
-        np.exp(f["intercept"]) * xs ** f["exponent_in_W_x_zones"],
-        color="black",
-        linewidth=0.8,
-        label=f"fit: t ∝ (W·zones)^{f['exponent_in_W_x_zones']:.2f}",
-    )
-    mid = np.exp(np.mean(np.log([p["size"] for p in pts])))
-    t_mid = np.exp(f["intercept"]) * mid ** f["exponent_in_W_x_zones"]
-    ax.loglog(xs, t_mid * xs / mid, color="grey", linestyle="--", linewidth=0.8, label="∝ W·zones")
-    ax.set_xlabel("W × zones (horizon steps × zones)")
-    ax.set_ylabel("wall time per closed-loop step [s] (median, warm)")
-    ax.set_title("hvacsim NL-EMPC: per-step time vs problem size")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-
-
 # ---------------------------------------------------------------------- report
 def fmt_s(x) -> str:
     if x is None:
@@ -528,6 +443,14 @@ def report(res: dict) -> str:
         + ", ".join(f"{k} {v}" for k, v in m["versions"].items() if v),
         "",
     ]
+    pinned = m.get("cpu_affinity")
+    if pinned is not None and len(pinned) < (m.get("cores") or 0):
+        threads = (m.get("blas_env") or {}).get("OPENBLAS_NUM_THREADS")
+        lines += [
+            f"Run on core(s) {pinned} only (taskset), OPENBLAS_NUM_THREADS={threads}: the "
+            "other core ran other work, so each measurement had one core.",
+            "",
+        ]
     day = res.get("paper_day")
     if day:
         det = day["hvacsim_detail"]
@@ -679,6 +602,10 @@ def report(res: dict) -> str:
             + ", ".join(f"{k} zones {v:.2f}" for k, v in sc["exponent_in_W_by_zones"].items())
             + f". Plot: {sc.get('plot', '')}",
         ]
+    if res.get("scale"):
+        from benchmarks import scale
+
+        lines += ["", *scale.report(res["scale"])]
     tg = res.get("targets")
     if tg:
         lines += ["", "## Targets", "", "| target | measured | met |", "|---|---|---|"]
@@ -689,6 +616,10 @@ def report(res: dict) -> str:
 
         lines += ["", energyplus.report(res["energyplus"])]
     reasons = why(res)
+    if res.get("scale"):
+        from benchmarks import scale
+
+        reasons += scale.why(res["scale"])
     if reasons:
         lines += ["", "## Why the missed targets are missed", "", *reasons]
     prof = res.get("profile")
@@ -848,6 +779,12 @@ def targets(res: dict) -> list[dict]:
             sc["fit_step_wall_s"]["exponent_in_W_x_zones"],
             TARGETS["scaling_exponent"],
         )
+    sc3 = res.get("scale")
+    if sc3:
+        from benchmarks import scale
+
+        for name, value, limit, fmt in scale.target_rows(sc3, TARGETS):
+            row(name, value, limit, fmt)
     ep = res.get("energyplus")
     if ep:
         row(
@@ -899,9 +836,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--grid-steps", type=int, default=6, help="closed-loop steps per point")
     ap.add_argument("--horizons", type=int, nargs="+", default=list(HORIZONS))
     ap.add_argument("--zones", type=int, nargs="+", default=list(ZONES))
+    ap.add_argument(
+        "--configs", nargs="+", default=["full", "reduced"], choices=["full", "reduced"]
+    )
+    ap.add_argument("--day-zones", type=int, default=16, help="rooms of part 3's day")
     ap.add_argument("--profile-steps", type=int, default=24)
     ap.add_argument(
-        "--skip", nargs="*", default=[], choices=["day", "scaling", "profile", "energyplus"]
+        "--skip",
+        nargs="*",
+        default=[],
+        choices=["day", "scaling", "scale-day", "profile", "energyplus"],
     )
     ap.add_argument("--energyplus-steps", type=int, default=32, help="part 5's steps")
     ap.add_argument("--kinds", nargs="+", default=list(KINDS), choices=list(KINDS))
@@ -939,13 +883,20 @@ def main(argv: list[str] | None = None) -> int:
         print(f"[1] cProfile of {args.profile_steps} warm hvacsim steps")
         res["profile"] = profile_hvacsim(args.profile_steps)
     if "scaling" not in args.skip:
-        print(f"[3] scaling: W {args.horizons} × zones {args.zones}, {args.grid_steps} steps")
-        res["scaling"] = scaling(args.horizons, args.zones, args.grid_steps)
-        png = args.out / f"{stem}-scaling.png"
-        scaling_plot(res["scaling"], png)
-        res["scaling"]["plot"] = (
-            str(png.relative_to(ROOT)) if png.is_relative_to(ROOT) else str(png)
+        from benchmarks import scale
+
+        print(
+            f"[3] scaling: W {args.horizons} × zones {args.zones}, {args.grid_steps} steps, "
+            f"configurations {args.configs}, each against CasADi"
         )
+        res["scale"] = scale.grid(args.horizons, args.zones, args.grid_steps, args.configs)
+        png = args.out / f"{stem}-scaling.png"
+        scale.plot(res["scale"], png)
+        res["scale"]["plot"] = str(png.relative_to(ROOT)) if png.is_relative_to(ROOT) else str(png)
+        if "scale-day" not in args.skip:
+            print(f"[3] a day of {args.day_zones} rooms, W = 96: {args.configs}")
+            res["scale"]["day"] = scale.day(args.day_zones, configs=args.configs)
+            res["scale"]["day_zones"] = args.day_zones
     if "energyplus" not in args.skip:
         from benchmarks import energyplus
 

@@ -174,6 +174,7 @@ class CasadiEMPC(_NoResume):
         warm: str = "duals",
         expand: bool = True,
         estimator: Estimator | None = None,
+        cold_options: dict | None = None,
     ) -> None:
         if warm not in ("duals", "primal", "none"):
             raise ValueError(f"warm must be duals, primal or none, found {warm!r}")
@@ -250,7 +251,9 @@ class CasadiEMPC(_NoResume):
             "ipopt": {"print_level": 0, "sb": "yes", **base},
         }
         nlp = {"x": w, "p": p, "f": obj, "g": ca.vertcat(*g)}
-        self.solver = ca.nlpsol("empc", "ipopt", nlp, opts)
+        # a solve without multipliers to start from adds cold_options, as hvacsim's does
+        copts = {**opts, "ipopt": {**opts["ipopt"], **(cold_options or {})}}
+        self.solver = ca.nlpsol("empc", "ipopt", nlp, copts)
         self.solver_warm = None
         if warm == "duals":
             wopts = {**opts, "ipopt": {**opts["ipopt"], **WARM_OPTIONS}}
