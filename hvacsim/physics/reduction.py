@@ -288,7 +288,7 @@ def balanced_truncation(
 
 
 def _truncate(full: _FullResponse, order: int, factors, hsv) -> Reduction:
-    model, horizon_steps = full.model, full.steps
+    model = full.model
     n, m = len(model.node_names), len(model.zone_names)
     if not m <= order <= n:
         raise ValueError(f"the order must be between the zones ({m}) and the states ({n})")
@@ -325,16 +325,22 @@ def _truncate(full: _FullResponse, order: int, factors, hsv) -> Reduction:
         c=np.hstack([np.eye(m), np.zeros((m, order - m))]),
         h=None if model.h is None else t @ proj @ model.h,
     )
-    projection = full.projection(reduced)
+    return _bounded(full, reduced, full.projection(reduced), hsv)
+
+
+def _bounded(
+    full: _FullResponse, reduced: DiscreteModel, projection: np.ndarray, hsv: np.ndarray
+) -> Reduction:
+    """Return the reduction of ``full`` to ``reduced``, with its bound."""
     inputs, initial = full.bound(reduced, projection)
     return Reduction(
         model=reduced,
         projection=projection,
-        full_node_names=tuple(model.node_names),
+        full_node_names=tuple(full.model.node_names),
         bound_k=inputs + initial,
         input_bound_k=inputs,
         initial_bound_k=initial,
-        horizon_steps=horizon_steps,
+        horizon_steps=full.steps,
         hankel_singular_values=hsv,
     )
 
@@ -356,17 +362,7 @@ def _rooms_first(full: _FullResponse, hsv: np.ndarray) -> Reduction:
         c=model.c @ perm.T,
         h=None if model.h is None else perm @ model.h,
     )
-    inputs, initial = full.bound(reduced, perm)
-    return Reduction(
-        model=reduced,
-        projection=perm,
-        full_node_names=tuple(model.node_names),
-        bound_k=inputs + initial,
-        input_bound_k=inputs,
-        initial_bound_k=initial,
-        horizon_steps=full.steps,
-        hankel_singular_values=hsv,
-    )
+    return _bounded(full, reduced, perm, hsv)
 
 
 def reduce_model(

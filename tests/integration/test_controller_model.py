@@ -36,6 +36,16 @@ def _run(tmp_path: Path, scenario: dict, name: str):
     return CliRunner().invoke(app, ["run", str(path), "--out", str(out), "-q"]), out
 
 
+def _run_on_model(tmp_path: Path, model: dict, name: str, kalman: bool = True):
+    """Run the smoke scenario with ``model`` as controller.model (model.yaml beside it)."""
+    sc = _smoke()
+    (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
+    sc["controller"]["model"] = {"building": "model.yaml"}
+    if kalman:
+        sc["controller"]["estimator"] = {"kind": "kalman"}
+    return _run(tmp_path, sc, name)
+
+
 def test_the_plants_own_building_as_the_model_gives_the_same_loop(tmp_path, smoke_run):
     sc = _smoke()
     (tmp_path / "model.yaml").write_text(
@@ -50,14 +60,10 @@ def test_the_plants_own_building_as_the_model_gives_the_same_loop(tmp_path, smok
 
 
 def test_a_model_with_other_numbers_controls_the_plant(tmp_path, smoke_run):
-    sc = _smoke()
-    model = copy.deepcopy(sc["building"])
+    model = copy.deepcopy(_smoke()["building"])
     model["nodes"]["room"]["capacitance_j_per_k"] *= 3.0  # a heavier room than the plant's
     model["resistances_k_per_w"][-1][2] *= 0.5  # and leakier windows
-    (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
-    sc["controller"]["model"] = {"building": "model.yaml"}
-    sc["controller"]["estimator"] = {"kind": "kalman"}
-    r, out = _run(tmp_path, sc, "mismatch")
+    r, out = _run_on_model(tmp_path, model, "mismatch")
     assert r.exit_code == 0, r.output
     trace = pd.read_csv(out / "trace.csv")
     reference = pd.read_csv(smoke_run[1].out_dir / "trace.csv")
@@ -69,28 +75,21 @@ def test_a_model_with_other_numbers_controls_the_plant(tmp_path, smoke_run):
 
 
 def test_a_model_of_other_nodes_needs_the_kalman_filter(tmp_path):
-    sc = _smoke()
     model = named_template("2r2c", ["room"]).building
-    (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
-    sc["controller"]["model"] = {"building": "model.yaml"}
-    r, _ = _run(tmp_path, sc, "other-nodes")
+    r, _ = _run_on_model(tmp_path, model, "other-nodes", kalman=False)
     assert r.exit_code == 2, r.output
     assert "key 'controller.estimator.kind'" in r.output and "kalman" in r.output
     assert "Traceback" not in r.output
 
 
 def test_a_model_of_other_nodes_controls_the_plant_and_names_its_states(tmp_path):
-    sc = _smoke()
     model = named_template("2r2c", ["room"]).building
-    (tmp_path / "model.yaml").write_text(yaml.safe_dump({"building": model}, sort_keys=False))
-    sc["controller"]["model"] = {"building": "model.yaml"}
-    sc["controller"]["estimator"] = {"kind": "kalman"}
-    r, out = _run(tmp_path, sc, "other-nodes")
+    r, out = _run_on_model(tmp_path, model, "other-nodes")
     assert r.exit_code == 0, r.output
     trace = pd.read_csv(out / "trace.csv")
     assert not trace["solver_status"].str.startswith("fallback").any()
     # the trace keeps the plant's nodes, the plan the model's own
-    plant_nodes = list(sc["building"]["nodes"])
+    plant_nodes = list(_smoke()["building"]["nodes"])
     assert all(f"temp_{n}_c" in trace.columns for n in plant_nodes)
     plan = pd.read_csv(out / "plan.csv")
     temps = [
