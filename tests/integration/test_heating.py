@@ -3,7 +3,11 @@ the thermostat and the NL-EMPC, the heating KPIs and a resumed run.
 
 The references of the paper's cases in tests/integration/heating_reference/ are the
 closed loops of the code before heating existed (commit 54a9117), recorded with the
-``record`` procedure below (trace rows through pandas, wall times left out). Expected
+``record`` procedure below (trace rows through pandas, wall times left out). The two
+NL-EMPC cases (paper-nl, two-zone-kalman) were recorded again, with the same columns, when
+the room input u ∘ (T_sa − y) became a variable of the NLP with its own constraint (the
+same program): against the 54a9117 references they moved by at most 7.6e-13 kW and 9.3e-9
+of the objective; paper-nl took 105 Ipopt iterations over its 12 steps instead of 97. Expected
 heating values are written out by hand from the trace (heat over the Carnot COP of the
 true outdoor temperature).
 """
