@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from hvacsim.controllers.base import Controller
+from hvacsim.errors import ScenarioError
 from hvacsim.physics import rc_network, reduction
 from hvacsim.physics.reduction import Reduction
 from hvacsim.system import Structure
@@ -113,7 +114,6 @@ def prediction_model(
     """
     model = scenario.controller.model
     if model is not None:  # controller.model: the identified building's network
-        from hvacsim.errors import ScenarioError
         from hvacsim.identify.model import model_network
 
         thermal = rc_network.discretise(
@@ -142,8 +142,6 @@ def prediction_model(
     cfg = scenario.controller.reduction
     if cfg is None:
         return structure, None
-    from hvacsim.errors import ScenarioError
-
     n = len(structure.thermal.node_names)
     if cfg.order is not None and cfg.order > n:
         raise ScenarioError(
@@ -231,7 +229,6 @@ def configured_solver(scenario: Scenario, extra_options: dict | None = None) -> 
     ScenarioError
         If Ipopt refuses one of the options, naming its key.
     """
-    from hvacsim.errors import ScenarioError
     from hvacsim.mpc.solver import IpoptSolver, SolverOptionError
 
     cfg = scenario.controller.solver
