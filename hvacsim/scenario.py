@@ -1271,7 +1271,7 @@ class SolverConfig(_Model):
         default=None,
         description="cyipopt only: Ipopt options added to a solve that starts from the last "
         "solution's multipliers shifted one step (controller.warm_start); null: hvacsim's "
-        "defaults (mu_init, warm_start_bound_push and warm_start_mult_bound_push 1e-9)",
+        "defaults (mu_init 1e-9, warm_start_bound_push 1e-6, warm_start_mult_bound_push 1e-9)",
     )
     cold_options: IpoptOptions = Field(
         default_factory=dict,

@@ -58,7 +58,15 @@ NL_OPTIONS = {"export_defined_variables": False}
 # barrier parameter of a solve to tol 1e-8, then took the whole paper day from 900 to
 # 668 iterations (median 6.5 -> 5); its closed loop stayed within 1.7e-4 kW of battery
 # power, 6e-8 kg/s of flow and 4e-7 K of the 1e-8 run (1e-10: 703 iterations).
-WARM_OPTIONS = {"mu_init": 1e-9, "warm_start_bound_push": 1e-9, "warm_start_mult_bound_push": 1e-9}
+# The primal point is pushed 1e-6 off its bounds, not 1e-9: a variable left 1e-9 from a
+# bound it moves away from (grid power, slacks, flows at their minimum) cuts Ipopt's first
+# step to ~1e-7 by the fraction-to-the-boundary rule, and the line search then falls into
+# the restoration phase. Measured per run (total iterations, same costs to 3e-10):
+# paper-occupancy-1-battery 927 -> 535, paper-occupancy-2 647 -> 497, two-zone 1131 -> 796;
+# row of 16 rooms, W = 24, warm steps 10-19 -> 5-6 iterations (0.58 -> 0.22 s, full
+# network); W = 96 unchanged (5-6). 1e-5 and 1e-4 did as well on these but moved two-zone's
+# cost by 1.2e-6 (another local optimum); 1e-7 did as badly as 1e-9.
+WARM_OPTIONS = {"mu_init": 1e-9, "warm_start_bound_push": 1e-6, "warm_start_mult_bound_push": 1e-9}
 # Ipopt options under the configured ones. MUMPS' fill-reducing ordering: AMD (0) instead
 # of Ipopt's automatic choice (7). Measured with Ipopt's own time per warm step (median),
 # the automatic choice and AMD alternated in one session: paper day (W = 96, 3 runs each)

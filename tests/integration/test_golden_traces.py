@@ -33,6 +33,12 @@ repeated in every dynamics row): Ipopt's path through the non-convex program cha
 two-zone: the same trace to 3e-5 kW, 1,472 → 1,131 iterations; smoke: 2.9e-4 kW of
 chiller heat at two steps; paper-occupancy-1: another local optimum from 09:15 on
 (battery power up to 2.3 kW apart at a step, the day 1.3883 → 1.3853 USD).
+Six recorded again when the warm-started solves pushed their starting point 1e-6 off its
+bounds instead of 1e-9 (fewer iterations, the same optima): battery power at most 1.0e-3 kW
+apart (epw-pvwatts-demand), 3e-5 K and 1.1e-4 kW of cooling (smoke), 3e-6 kW elsewhere;
+iterations paper-occupancy-1-battery 910 → 535, paper-occupancy-2-battery 713 → 483,
+paper-occupancy-2 746 → 497, two-zone 1,131 → 796, smoke 77 → 75, epw-pvwatts-demand
+660 → 553.
 Hence: closed-loop numbers to 1e-4 (K, kg/s, kW, SOC, currency) absolute plus 1e-9 relative,
 the objective to 2e-3 relative, and the run's total Ipopt iterations to 15 %.
 """

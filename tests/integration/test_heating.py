@@ -7,7 +7,10 @@ closed loops of the code before heating existed (commit 54a9117), recorded with 
 NL-EMPC cases (paper-nl, two-zone-kalman) were recorded again, with the same columns, when
 the room input u ∘ (T_sa − y) became a variable of the NLP with its own constraint (the
 same program): against the 54a9117 references they moved by at most 7.6e-13 kW and 9.3e-9
-of the objective; paper-nl took 105 Ipopt iterations over its 12 steps instead of 97. Expected
+of the objective; paper-nl took 105 Ipopt iterations over its 12 steps instead of 97. And
+again when warm-started solves pushed their start 1e-6 off its bounds instead of 1e-9:
+paper-nl moved by 2.2e-8 kW of battery power and 2.4e-8 of the objective (105 → 76
+iterations), two-zone-kalman by 1.2e-13 kW (60 iterations either way). Expected
 heating values are written out by hand from the trace (heat over the Carnot COP of the
 true outdoor temperature).
 """
