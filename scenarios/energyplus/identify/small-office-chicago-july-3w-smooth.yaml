@@ -1,9 +1,10 @@
-# Identification data (docs/identify.md, issue 13's protocol): scenarios/energyplus/small-office-chicago-july.yaml
-# for three weeks from 2026-07-01 (two to train on, one to validate) under the thermostat,
-# on the EnergyPlus plant. The building section is the scenario's derived RC model (the
-# thermostat predicts nothing with it); the data are EnergyPlus's rooms in trace.csv.
+# Identification data (docs/identify.md, issue 13's protocol): small-office-chicago-july-3w.yaml
+# with the thermostat's gains at a quarter of their defaults. With the defaults the small
+# perimeter zones of the EnergyPlus office swing from step to step (east and west; in January
+# the heat pump and the cooling alternate); these gains hold every zone without cycling.
+# identified-july.yaml is fitted to this run's trace.csv.
 name: small-office-chicago-july-3w-smooth
-description: Identification data - the DOE small office in EnergyPlus under the thermostat, Chicago TMY3, three weeks from 2026-07-01
+description: Identification data - the DOE small office in EnergyPlus under the thermostat at a quarter of its default gains, Chicago TMY3, three weeks from 2026-07-01
 time: {start: "2026-07-01 00:00", timezone: America/Chicago, step: 15min, duration: 21d}
 building:
   cp_air_j_per_kg_k: 1005

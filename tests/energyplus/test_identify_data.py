@@ -1,0 +1,113 @@
+"""The identification data of the EnergyPlus office and the buildings identified on them.
+
+scenarios/energyplus/identify/ holds the three-week thermostat scenarios of issue 13's
+protocol (two weeks of training, one of validation, July and January), their internal
+gains, and identified-<season>.yaml (docs/identify.md, "On EnergyPlus data"). Rerunning
+EnergyPlus for three weeks and the fits is left to the commands of docs/identify.md; these
+tests check the files against the one-week scenarios they copy, read independently, and
+that the identified buildings are accepted as the controller's model.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+from typer.testing import CliRunner
+
+from hvacsim.cli import app
+
+FOLDER = Path(__file__).resolve().parents[2] / "scenarios" / "energyplus"
+DATA = FOLDER / "identify"
+SEASONS = {"july": "2026-07-01 00:00", "january": "2026-01-07 00:00"}
+# issue 13: validation RMSE below 1.0 K free-run and 0.7 K 24 h ahead in every zone
+TARGET_K = {"free_run": 1.0, "ahead_24h": 0.7}
+
+
+def _yaml(path: Path) -> dict:
+    return yaml.safe_load(path.read_text(encoding="utf-8"))
+
+
+def _validate(*args: str) -> str:
+    result = CliRunner().invoke(app, ["validate", *args])
+    assert result.exit_code == 0, result.output
+    return result.output
+
+
+@pytest.mark.parametrize("season", SEASONS)
+def test_the_data_scenarios_are_the_seasons_scenario_for_three_weeks(season):
+    base = _yaml(FOLDER / f"small-office-chicago-{season}.yaml")
+    data = _yaml(DATA / f"small-office-chicago-{season}-3w.yaml")
+    smooth = _yaml(DATA / f"small-office-chicago-{season}-3w-smooth.yaml")
+    assert data["time"] == {**base["time"], "duration": "21d"}
+    assert base["time"]["start"] == SEASONS[season]
+    for key in ("building", "weather", "tariff", "loads", "pv", "battery", "plant"):
+        assert data[key] == base[key], key
+    assert data["controller"]["kind"] == "thermostat"
+    # the smooth data differ from the default-gain data in the thermostat's gains only
+    thermostat = smooth["controller"].pop("thermostat")
+    assert thermostat["proportional_gain_kg_s_per_k"] == 0.05  # the default 0.2 / 4
+    if season == "january":
+        assert thermostat["heating_gain_per_k"] == 0.0625  # the default 0.25 / 4
+    else:
+        assert "heating_gain_per_k" not in thermostat  # no heat pump in July
+    for key in set(data) | set(smooth):
+        if key not in ("name", "description"):
+            assert smooth[key] == data[key], key
+    for path in (
+        f"small-office-chicago-{season}-3w.yaml",
+        f"small-office-chicago-{season}-3w-smooth.yaml",
+    ):
+        assert "ok (2016 steps of 15min, window 96 steps" in _validate(str(DATA / path))
+
+
+@pytest.mark.parametrize("season", SEASONS)
+def test_the_gains_cover_three_weeks_and_a_day_and_agree_with_the_weeks(season):
+    data = _yaml(DATA / f"small-office-chicago-{season}-3w.yaml")
+    gains = pd.read_csv(DATA / data["occupancy"]["internal_gain_csv"])
+    times = pd.to_datetime(gains["time"], utc=True)
+    start = pd.Timestamp(SEASONS[season], tz="America/Chicago").tz_convert("UTC")
+    expected = pd.date_range(start, periods=22 * 96, freq="15min")
+    assert list(times) == list(expected)
+    # the one-week CSV, written by an earlier run of EnergyPlus over the first week and its
+    # window: people's sensible heat depends a little on the rooms, so within 1 W
+    week = (
+        FOLDER
+        / _yaml(FOLDER / f"small-office-chicago-{season}.yaml")["occupancy"]["internal_gain_csv"]
+    )
+    one = pd.read_csv(week).merge(gains, on="time", suffixes=("_week", "_3w"))
+    assert len(one) == 7 * 96 + 48
+    assert (one["internal_gain_w_week"] - one["internal_gain_w_3w"]).abs().max() < 1.0
+
+
+def _recorded_validation(text: str) -> dict[tuple[str, str], float]:
+    pattern = r"^#   zone (\w+), validate (free_run|ahead_24h): RMSE ([0-9.]+) K"
+    return {(z, k): float(v) for z, k, v in re.findall(pattern, text, flags=re.M)}
+
+
+@pytest.mark.parametrize("season", SEASONS)
+def test_the_identified_buildings_are_accepted_as_the_controllers_model(season):
+    path = DATA / f"identified-{season}.yaml"
+    building = _yaml(path)["building"]
+    base = _yaml(FOLDER / f"small-office-chicago-{season}.yaml")["building"]
+    assert list(building["zones"]) == list(base["zones"])
+    out = _validate(
+        str(FOLDER / f"small-office-chicago-{season}.yaml"),
+        "--set",
+        f"controller.model={{building: identify/identified-{season}.yaml}}",
+    )
+    assert "ok (672 steps of 15min" in out
+    # fitted on the data scenario's weeks: training the first 14 days, validation the last 7
+    text = path.read_text(encoding="utf-8")
+    start = pd.Timestamp(SEASONS[season], tz="America/Chicago")
+    assert f"# training: {start.isoformat()} … " in text
+    assert f"# validation: {(start + pd.Timedelta(days=14)).isoformat()} … " in text
+    assert f"small-office-chicago-{season}-3w-smooth.yaml" in text.split("\n")[1]
+    # the fit recorded in the file meets the issue's targets in every zone
+    recorded = _recorded_validation(text)
+    assert {z for z, _ in recorded} == set(base["zones"])
+    for (zone, kind), rmse_k in recorded.items():
+        assert rmse_k < TARGET_K[kind], (zone, kind, rmse_k)
