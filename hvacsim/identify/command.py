@@ -118,8 +118,16 @@ def run_identification(
     result = identify(
         template, data, train_rows, validate_rows, starts=starts, seed=seed, loss=loss
     )
+    options = f"--starts {starts} --seed {seed} --loss {loss}" + "".join(
+        f" --couple {a}:{b}" for a, b in couplings or []
+    )
     text = identified_yaml(
-        result, data=data, template=building, train=train_rows, validate=validate_rows
+        result,
+        data=data,
+        template=building,
+        train=train_rows,
+        validate=validate_rows,
+        options=options,
     )
     return Identification(result, data, train_rows, validate_rows, text)
 

@@ -55,6 +55,7 @@ def identified_yaml(
     template: str,
     train: Period,
     validate: Period | None,
+    options: str = "",
 ) -> str:
     """Return identified.yaml: ``building:`` with the fitted numbers, metadata as comments.
 
@@ -68,6 +69,9 @@ def identified_yaml(
         The template's file or name.
     train, validate
         The periods.
+    options
+        The fit's settings as command-line options (starts, seed, loss, couplings): with
+        the data, the template and the periods they make the fit reproducible.
 
     Returns
     -------
@@ -84,6 +88,7 @@ def identified_yaml(
         "Identified by hvacsim identify (docs/identify.md)",
         f"data: {data.file}",
         f"template: {template}",
+        *([f"options: {options}"] if options else []),
         f"training: {when(train)}",
         *([f"validation: {when(validate)}"] if validate is not None else []),
         *summary_lines(result),

@@ -251,6 +251,9 @@ def test_couple_joins_two_zones_rooms(tmp_path):
     out = tmp_path / "identified.yaml"
     r = invoke("identify", path, "--building", "1r1c", "--couple", "a:b", "-o", out, "--starts", 1)
     assert r.exit_code == 0, r.output
-    rows = yaml.safe_load(out.read_text())["building"]["resistances_k_per_w"]
+    text = out.read_text()
+    # the comments hold what it takes to fit it again
+    assert "# template: 1r1c\n# options: --starts 1 --seed 0 --loss linear --couple a:b\n" in text
+    rows = yaml.safe_load(text)["building"]["resistances_k_per_w"]
     (coupling,) = [row for row in rows if row[:2] == ["a", "b"]]
     assert coupling[2] == pytest.approx(0.02, rel=0.05)
