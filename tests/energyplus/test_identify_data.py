@@ -1,7 +1,7 @@
 """The identification data of the EnergyPlus office and the buildings identified on them.
 
-scenarios/energyplus/identify/ holds the three-week thermostat scenarios of issue 13's
-protocol (two weeks of training, one of validation, July and January), their internal
+scenarios/energyplus/identify/ holds the three-week thermostat scenarios of the
+identification (two weeks of training, one of validation, July and January), their internal
 gains, and identified-<season>.yaml (docs/identify.md, "On EnergyPlus data"). Rerunning
 EnergyPlus for three weeks and the fits is left to the commands of docs/identify.md; these
 tests check the files against the one-week scenarios they copy, read independently, and
@@ -23,7 +23,7 @@ from hvacsim.cli import app
 FOLDER = Path(__file__).resolve().parents[2] / "scenarios" / "energyplus"
 DATA = FOLDER / "identify"
 SEASONS = {"july": "2026-07-01 00:00", "january": "2026-01-07 00:00"}
-# issue 13: validation RMSE below 1.0 K free-run and 0.7 K 24 h ahead in every zone
+# the targets: validation RMSE below 1.0 K free-run and 0.7 K 24 h ahead in every zone
 TARGET_K = {"free_run": 1.0, "ahead_24h": 0.7}
 
 
@@ -106,7 +106,7 @@ def test_the_identified_buildings_are_accepted_as_the_controllers_model(season):
     assert f"# training: {start.isoformat()} … " in text
     assert f"# validation: {(start + pd.Timedelta(days=14)).isoformat()} … " in text
     assert f"small-office-chicago-{season}-3w-smooth.yaml" in text.split("\n")[1]
-    # the fit recorded in the file meets the issue's targets in every zone
+    # the fit recorded in the file meets the targets in every zone
     recorded = _recorded_validation(text)
     assert {z for z, _ in recorded} == set(base["zones"])
     for (zone, kind), rmse_k in recorded.items():

@@ -1,4 +1,4 @@
-# Identification data (docs/identify.md, issue 13's protocol): small-office-chicago-july-3w.yaml
+# Identification data (docs/identify.md: two weeks of training, one of validation): small-office-chicago-july-3w.yaml
 # with the thermostat's gains at a quarter of their defaults. With the defaults the small
 # perimeter zones of the EnergyPlus office swing from step to step (east and west; in January
 # the heat pump and the cooling alternate); these gains hold every zone without cycling.

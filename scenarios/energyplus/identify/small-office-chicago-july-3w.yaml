@@ -1,4 +1,4 @@
-# Identification data (docs/identify.md, issue 13's protocol): scenarios/energyplus/small-office-chicago-july.yaml
+# Identification data (docs/identify.md: two weeks of training, one of validation): scenarios/energyplus/small-office-chicago-july.yaml
 # for three weeks from 2026-07-01 (two to train on, one to validate) under the thermostat,
 # on the EnergyPlus plant. The building section is the scenario's derived RC model (the
 # thermostat predicts nothing with it); the data are EnergyPlus's rooms in trace.csv.
