@@ -588,20 +588,26 @@ def why(sc: dict) -> list[str]:
     worse = [p for p in pts if p.get("over_casadi", 0) > 1.2]
     if worse:
         more = sum(p["hvacsim"]["iterations"] > p["casadi"]["iterations"] for p in worse)
-        at24 = ", ".join(
-            f"{p['zones']} rooms {p['config']} {p['hvacsim']['iterations']:.0f} vs "
-            f"{p['casadi']['iterations']:.0f}"
-            for p in worse
-            if p["horizon_steps"] == 24
-        )
+        slowest = max(worse, key=lambda p: p["hvacsim"]["step_wall_s"])
+
+        def total(kind: str, part: str) -> float:
+            if part == "own":
+                return sum(p[kind]["ipopt_time_s"] for p in worse)
+            return sum(p[kind]["step_wall_s"] - p[kind]["ipopt_time_s"] for p in worse)
+
         largest = ", ".join(
             f"{p['config']} {p['over_casadi']:.2f}"
             for p in pts
             if (p["zones"], p["horizon_steps"]) == (16, 192) and "over_casadi" in p
         )
         out.append(
-            f"- **Against CasADi**: {len(worse)} of {len(pts)} points above 1.2; at {more} of "
-            f"them hvacsim's warm solves took more iterations than CasADi's (at W = 24: {at24}). "
-            f"At the largest problems hvacsim is the faster (16 rooms, W = 192: {largest})."
+            f"- **Against CasADi**: {len(worse)} of {len(pts)} points above 1.2, the slowest of "
+            f"them {slowest['hvacsim']['step_wall_s']:.3f} s per step ({slowest['zones']} rooms, "
+            f"W = {slowest['horizon_steps']}, {slowest['config']}). Summed over them, hvacsim's "
+            f"Ipopt own time is {total('hvacsim', 'own') / total('casadi', 'own'):.2f}× "
+            "CasADi's and the time outside it (the model's callbacks, data and plan copies, "
+            f"the loop) {total('hvacsim', 'out') / total('casadi', 'out'):.2f}×; hvacsim took "
+            f"more warm iterations at {more} of them. At the largest problems hvacsim is the "
+            f"faster (16 rooms, W = 192: {largest})."
         )
     return out
