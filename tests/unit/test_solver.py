@@ -171,3 +171,31 @@ def test_cold_options_apply_to_a_solve_without_multipliers_only(scenarios_dir):
         assert second.status == "optimal"
         its[cold] = (first.iterations, first.objective)
     assert its["{tol: 1.0e-2}"][0] < its["{}"][0]
+
+
+@pytest.mark.parametrize(("name", "overrides"), [("smoke", []), ("two-zone", ["time.duration=6h"])])
+def test_cold_options_leave_the_closed_loop_within_their_stated_tolerance(
+    scenarios_dir, name, overrides
+):
+    """A coarser first solve (cold_options tol 1e-4) changes only the first step's control:
+    the closed loop's cost stays within 1e-3 of itself and the rooms within 0.01 K of the
+    run without cold options (docs/model.md states both)."""
+    from hvacsim.simulate import ClosedLoop
+
+    runs = {}
+    for cold in ("{}", "{tol: 1.0e-4}"):
+        sc = load_scenario(
+            scenarios_dir / f"{name}.yaml", [*overrides, f"controller.solver.cold_options={cold}"]
+        )
+        loop = ClosedLoop(sc)
+        cost, rooms, first = 0.0, [], None
+        while loop.k < loop.n_steps:
+            rec = loop.advance()
+            first = first or rec.decision.iterations
+            cost += rec.cost
+            rooms.append(loop.measurement.room_temps_c.copy())
+        runs[cold] = (cost, np.array(rooms), first)
+    (cost, rooms, first), (cost_c, rooms_c, first_c) = runs["{}"], runs["{tol: 1.0e-4}"]
+    assert first_c < first  # the option did apply to the first solve
+    assert cost_c == pytest.approx(cost, rel=1e-3)
+    np.testing.assert_allclose(rooms_c, rooms, rtol=0, atol=0.01)
