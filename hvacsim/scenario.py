@@ -1322,6 +1322,54 @@ class ThermostatConfig(_Model):
     )
 
 
+class ExcitationConfig(_Model):
+    """The identification experiment (``controller.kind: excitation``; docs/controllers.md).
+
+    Each zone's supply-air flow, and the heat of a zone with a heat pump, follows a
+    pseudo-random sequence of its own: levels drawn uniformly within the equipment's
+    limits, each held for a duration drawn uniformly between hold_min and hold_max, drawn
+    independently for every zone (docs/identify.md: a fit can tell the zones apart only if
+    their inputs do not move together). The battery is idle. A room outside guard_c is
+    cooled at full flow (above) or heated at full heat with the minimum flow (below) until
+    it is back inside.
+    """
+
+    seed: int = Field(default=0, ge=0, description="seed of the zones' sequences")
+    hold_min: str = Field(
+        default="1h", description="shortest time a level is held (a whole number of steps)"
+    )
+    hold_max: str = Field(
+        default="4h", description="longest time a level is held (a whole number of steps)"
+    )
+    guard_c: list[FiniteFloat] = Field(
+        default=[18.0, 28.0],
+        description="[T_low, T_high]: a room below T_low gets full heat and the minimum flow, "
+        "one above T_high full flow and no heat, until it is back inside [°C]",
+    )
+
+    @field_validator("hold_min", "hold_max")
+    @classmethod
+    def _dur(cls, v: str) -> str:
+        parse_duration(v)
+        return v
+
+    @field_validator("guard_c")
+    @classmethod
+    def _guard(cls, v: list) -> list:
+        if len(v) != 2 or not v[0] < v[1]:
+            raise ValueError(f"expected a band [T_low, T_high] with T_low < T_high, found {v}")
+        return v
+
+    @model_validator(mode="after")
+    def _order(self) -> ExcitationConfig:
+        if parse_duration(self.hold_min) > parse_duration(self.hold_max):
+            raise KeyedError(
+                "hold_max",
+                f"expected hold_max ({self.hold_max}) not below hold_min ({self.hold_min})",
+            )
+        return self
+
+
 class LinearisationConfig(_Model):
     """Operating point of the Jacobian-linearised MPC (``controller.kind: linear-mpc``).
 
@@ -1490,11 +1538,12 @@ class ControllerModelConfig(_Model):
 class ControllerConfig(_Model):
     """The controller: its kind, what it is told, its window and its parameters."""
 
-    kind: Literal["nl-empc", "thermostat", "linear-mpc"] = Field(
+    kind: Literal["nl-empc", "thermostat", "linear-mpc", "excitation"] = Field(
         default="nl-empc",
         description="controller: nl-empc (nonlinear economic MPC), thermostat (rule-based "
-        "baseline, no optimisation) or linear-mpc (the economic MPC on the model "
-        "linearised around controller.linearisation)",
+        "baseline, no optimisation), linear-mpc (the economic MPC on the model "
+        "linearised around controller.linearisation) or excitation (an identification "
+        "experiment: independent pseudo-random inputs per zone, controller.excitation)",
     )
     forecast: Literal["noisy", "perfect"] = Field(
         default="noisy",
@@ -1541,6 +1590,9 @@ class ControllerConfig(_Model):
         default_factory=LinearisationConfig,
         description="operating point of kind linear-mpc",
     )
+    excitation: ExcitationConfig = Field(
+        default_factory=ExcitationConfig, description="parameters of kind excitation"
+    )
     model: ControllerModelConfig | None = Field(
         default=None,
         description="MPC kinds: the building the controller predicts with, e.g. one "
@@ -1555,17 +1607,17 @@ class ControllerConfig(_Model):
     @model_validator(mode="after")
     def _model_needs_an_mpc(self) -> ControllerConfig:
         # ControllerModelConfig: only a model-based controller predicts
-        if self.model is not None and self.kind == "thermostat":
+        if self.model is not None and self.kind in ("thermostat", "excitation"):
             raise KeyedError(
                 "model",
                 "controller.model applies to the MPC kinds (nl-empc, linear-mpc); the "
-                "thermostat predicts nothing",
+                f"{self.kind} predicts nothing",
             )
-        if self.reduction is not None and self.kind == "thermostat":
+        if self.reduction is not None and self.kind in ("thermostat", "excitation"):
             raise KeyedError(
                 "reduction",
                 "controller.reduction applies to the MPC kinds (nl-empc, linear-mpc); the "
-                "thermostat predicts nothing",
+                f"{self.kind} predicts nothing",
             )
         return self
 
@@ -1665,6 +1717,22 @@ class Scenario(_Model):
                 f"controller.reduction.order ({red.order}) exceeds the {nodes} nodes of the "
                 "building's network: a reduced model has fewer states than the network",
             )
+        return self
+
+    @model_validator(mode="after")
+    def _excitation_holds(self) -> Scenario:
+        """Refuse hold durations of controller.excitation that are no whole number of steps."""
+        if self.controller.kind != "excitation":
+            return self
+        cfg, step = self.controller.excitation, self.time.step_td
+        for key in ("hold_min", "hold_max"):
+            hold = parse_duration(getattr(cfg, key))
+            if hold < step or hold % step != pd.Timedelta(0):
+                raise KeyedError(
+                    f"controller.excitation.{key}",
+                    f"controller.excitation.{key} ({getattr(cfg, key)}) is not a whole number "
+                    f"of steps of time.step ({self.time.step}): expected a multiple of it",
+                )
         return self
 
     @model_validator(mode="after")

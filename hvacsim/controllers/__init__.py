@@ -4,8 +4,9 @@ Every controller implements :class:`~hvacsim.controllers.base.Controller`. The s
 ``controller.kind`` chooses one by the name it is registered under; a kind's factory builds
 it from the scenario and the building's :class:`~hvacsim.system.Structure`. The built-in
 kinds are ``nl-empc`` (:mod:`~hvacsim.controllers.nl_empc`), ``linear-mpc``
-(:mod:`~hvacsim.controllers.linear_mpc`) and ``thermostat``
-(:mod:`~hvacsim.controllers.thermostat`); :func:`register_controller` adds one.
+(:mod:`~hvacsim.controllers.linear_mpc`), ``thermostat``
+(:mod:`~hvacsim.controllers.thermostat`) and ``excitation``, an identification experiment
+(:mod:`~hvacsim.controllers.excitation`); :func:`register_controller` adds one.
 """
 
 from __future__ import annotations
@@ -53,6 +54,7 @@ CONTROLLERS: dict[str, ControllerFactory | str] = {
     "nl-empc": "hvacsim.controllers.nl_empc:make_nl_empc",
     "linear-mpc": "hvacsim.controllers.linear_mpc:make_linear_mpc",
     "thermostat": "hvacsim.controllers.thermostat:make_thermostat",
+    "excitation": "hvacsim.controllers.excitation:make_excitation",
 }
 
 

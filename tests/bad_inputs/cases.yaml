@@ -530,3 +530,12 @@
 - file: controller-reduction-tolerance-zero.yaml
   fragment: "Input should be greater than 0"
   key: 'controller.reduction.tolerance_k'
+- file: controller-excitation-hold-not-steps.yaml
+  fragment: "is not a whole number of steps of time.step (15min)"
+  key: 'controller.excitation.hold_min'
+- file: controller-excitation-hold-order.yaml
+  fragment: "expected hold_max (1h) not below hold_min (4h)"
+  key: 'controller.excitation.hold_max'
+- file: controller-excitation-guard-inverted.yaml
+  fragment: "expected a band [T_low, T_high] with T_low < T_high"
+  key: 'controller.excitation.guard_c'
