@@ -224,6 +224,9 @@ def test_a_closed_loop_keeps_the_limits_and_the_guard_acts(tmp_path):
 
 
 def test_identify_recovers_the_wall_between_two_rooms(tmp_path):
+    # the chain experiment -> trace.csv -> fit; on this noise-free plant of the template's
+    # own structure the thermostat's data recover the wall too (0.0200 K/W): the need for
+    # the experiment shows on EnergyPlus (docs/identify.md), not here
     data = two_rooms(tmp_path, {"seed": 1, "hold_min": "1h", "hold_max": "4h"}, days=3)
     path = tmp_path / "two.yaml"
     path.write_text(yaml.safe_dump(data))
