@@ -475,8 +475,11 @@ def _run(
         for warning in scenario_warnings(scenario):
             log.warning("%s", warning)
         tariff = scenario.tariff
-        if tariff.demand_charge_per_kw > 0 and scenario.controller.kind == "thermostat":
-            log.warning("the thermostat does not see the demand charge; kpis.json bills it")
+        if tariff.demand_charge_per_kw > 0 and not _predicts(loop):
+            log.warning(
+                "the %s controller does not see the demand charge; kpis.json bills it",
+                scenario.controller.kind,
+            )
         for column, count in loop.profiles.clipped_steps.items():
             log.info(
                 "forecast error made the true %s negative in %d of %d steps; set to 0 there",
@@ -660,11 +663,16 @@ def plan_node_names(loop: ClosedLoop) -> list[str]:
     return list(loop.structure.thermal.node_names if names is None else names)
 
 
+def _predicts(loop: ClosedLoop) -> bool:
+    """Whether the loop's controller predicts with a model (and so makes plans): the MPCs."""
+    return hasattr(loop.controller, "model_node_names")
+
+
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:
     """Write plan.csv as soon as the first solve is done (an interrupted run keeps it)."""
     if loop.first_plan is None or loop.first_data is None:  # the loop sets both at once
-        if loop.scenario.controller.kind == "thermostat":
-            log.info("the thermostat makes no plan: no plan.csv")
+        if not _predicts(loop):
+            log.info("the %s controller makes no plan: no plan.csv", loop.scenario.controller.kind)
         else:
             log.warning("the first solve failed: no plan.csv")
         return

@@ -233,6 +233,9 @@ def test_identify_recovers_the_wall_between_two_rooms(tmp_path):
     out = tmp_path / "run"
     r = CliRunner().invoke(app, ["run", str(path), "--out", str(out), "-q", "--no-plots"])
     assert r.exit_code == 0, r.output
+    log = (out / "run.log").read_text()  # a controller without plans is not a failed solve
+    assert "the excitation controller makes no plan: no plan.csv" in log
+    assert "first solve failed" not in log and not (out / "plan.csv").exists()
     trace = pd.read_csv(out / "trace.csv")
     flows = trace[["flow_a_kg_s", "flow_b_kg_s"]].to_numpy(float)
     # the two rooms' inputs apart (what correlation there is comes from the guard, which

@@ -22,7 +22,8 @@ def test_the_thermostat_runs_and_is_billed_the_demand_charge(scenarios_dir, tmp_
         + ["--set", f"tariff.demand_charge_per_kw={CHARGE_PER_KW}"],
     )
     assert r.exit_code == 0, r.output
-    assert "the thermostat does not see the demand charge" in (out / "run.log").read_text()
+    log = (out / "run.log").read_text()
+    assert "the thermostat controller does not see the demand charge" in log
     trace = pd.read_csv(out / "trace.csv")
     kpis = json.loads((out / "kpis.json").read_text())
     # by hand from the trace: 15-minute steps are the demand intervals, one billing period
