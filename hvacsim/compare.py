@@ -35,7 +35,7 @@ from hvacsim.errors import HvacsimError, ScenarioError
 from hvacsim.io import results
 from hvacsim.io.tables import cell_text, flatten
 from hvacsim.runner import RunResult, _writing, run_scenario
-from hvacsim.scenario import ControllerConfig, Scenario, load_scenario
+from hvacsim.scenario import PREDICTIVE_KINDS, ControllerConfig, Scenario, load_scenario
 
 log = logging.getLogger(__name__)
 
@@ -64,8 +64,14 @@ class Variant:
     forecast: str | None
 
     def overrides(self) -> list[str]:
-        """Return the ``--set`` assignments that turn the scenario into this variant."""
+        """Return the ``--set`` assignments that turn the scenario into this variant.
+
+        A controller that predicts nothing (the thermostat) is compared without the
+        scenario's prediction model and its reduction, which only an MPC has.
+        """
         out = [f"controller.kind={self.kind}"]
+        if self.kind not in PREDICTIVE_KINDS:
+            out += ["controller.model=null", "controller.reduction=null"]
         if self.forecast is not None:
             out.append(f"controller.forecast={self.forecast}")
         return out

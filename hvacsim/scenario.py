@@ -1535,6 +1535,10 @@ class ControllerModelConfig(_Model):
     )
 
 
+# the controller kinds that predict with a model (controller.model, controller.reduction)
+PREDICTIVE_KINDS = ("nl-empc", "linear-mpc")
+
+
 class ControllerConfig(_Model):
     """The controller: its kind, what it is told, its window and its parameters."""
 
@@ -1607,13 +1611,13 @@ class ControllerConfig(_Model):
     @model_validator(mode="after")
     def _model_needs_an_mpc(self) -> ControllerConfig:
         # ControllerModelConfig: only a model-based controller predicts
-        if self.model is not None and self.kind in ("thermostat", "excitation"):
+        if self.model is not None and self.kind not in PREDICTIVE_KINDS:
             raise KeyedError(
                 "model",
                 "controller.model applies to the MPC kinds (nl-empc, linear-mpc); the "
                 f"{self.kind} predicts nothing",
             )
-        if self.reduction is not None and self.kind in ("thermostat", "excitation"):
+        if self.reduction is not None and self.kind not in PREDICTIVE_KINDS:
             raise KeyedError(
                 "reduction",
                 "controller.reduction applies to the MPC kinds (nl-empc, linear-mpc); the "

@@ -166,6 +166,23 @@ def test_compare_without_thermostat_leaves_relative_columns_empty(scenarios_dir,
     assert (tmp_path / "c" / "linear-mpc" / "fig_temperature.png").exists()
 
 
+def test_compare_with_a_prediction_model_runs_the_thermostat_without_it(scenarios_dir, tmp_path):
+    # a scenario whose MPC predicts with a reduced model (or an identified one): the
+    # thermostat, which predicts nothing and refuses both keys, runs the same building
+    r = invoke("compare", scenarios_dir / "smoke.yaml", "--controllers", "nl-empc,thermostat",
+               "--out", tmp_path / "c", "-q", "--no-plots", "--set", "time.duration=30min",
+               "--set", "controller.horizon=1h",
+               "--set", "controller.reduction={order: 3}")  # fmt: skip
+    assert r.exit_code == 0, r.output
+    resolved = {
+        kind: yaml.safe_load((tmp_path / "c" / kind / "scenario.resolved.yaml").read_text())
+        for kind in ("nl-empc", "thermostat")
+    }
+    assert resolved["nl-empc"]["controller"]["reduction"]["order"] == 3
+    assert resolved["thermostat"]["controller"]["reduction"] is None
+    assert resolved["thermostat"]["building"] == resolved["nl-empc"]["building"]
+
+
 @pytest.mark.parametrize(
     ("controllers", "fragment"),
     [
