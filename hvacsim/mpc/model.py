@@ -32,6 +32,7 @@ from typing import Any
 
 import numpy as np
 import pyomo.environ as pyo
+from pyomo.core.expr.numeric_expr import LinearExpression
 
 from hvacsim.system import Plan, StepData, Structure
 
@@ -82,16 +83,19 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     a_rows, b_rows = _nonzero_rows(A), _nonzero_rows(B)
     h_rows = None if H is None else _nonzero_rows(H)
 
+    # each row as one LinearExpression of its terms, in the order a sum of them would
+    # have: summed term by term, Pyomo appends to the growing sum at every term (16 rooms,
+    # a reduced model of 48 states, W = 96, alternated runs: build_model 1.22-1.66 ->
+    # 1.02-1.13 s; the same NL file, the paper cases' traces unchanged to the bit)
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
-        rhs = (
-            sum(a * b.x[k, j] for j, a in a_rows[i])
-            + sum(c * b.v[k, z] for z, c in b_rows[i])
-            + b.w[k, i]
-        )
+        coefs = [a for _, a in a_rows[i]] + [c for _, c in b_rows[i]] + [1.0]
+        terms = [b.x[k, j] for j, _ in a_rows[i]] + [b.v[k, z] for z, _ in b_rows[i]]
+        terms.append(b.w[k, i])
         if h_rows is not None:
-            rhs = rhs + sum(c * b.qh[k, z] for z, c in h_rows[i])
-        return b.x[k + 1, i] == rhs
+            coefs += [c for _, c in h_rows[i]]
+            terms += [b.qh[k, z] for z, _ in h_rows[i]]
+        return b.x[k + 1, i] == LinearExpression(linear_coefs=coefs, linear_vars=terms)
 
     @mdl.Expression(mdl.K)
     def chiller(b, k):
