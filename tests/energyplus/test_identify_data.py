@@ -2,10 +2,13 @@
 
 scenarios/energyplus/identify/ holds the three-week thermostat scenarios of the
 identification (two weeks of training, one of validation, July and January), their internal
-gains, and identified-<season>.yaml (docs/identify.md, "On EnergyPlus data"). Rerunning
-EnergyPlus for three weeks and the fits is left to the commands of docs/identify.md; these
-tests check the files against the one-week scenarios they copy, read independently, and
-that the identified buildings are accepted as the controller's model.
+gains, the excitation experiment's scenarios (the smooth thermostat data scenarios with
+``controller.kind: excitation`` instead), and the buildings fitted to the runs of both:
+identified-<season>.yaml and identified-<season>-excitation.yaml (docs/identify.md, "On
+EnergyPlus data" and "Identified on an excitation experiment"). Rerunning EnergyPlus for
+three weeks and the fits is left to the commands of docs/identify.md; these tests check the
+files against the scenarios they copy, read independently, and that the identified
+buildings are accepted as the controller's model.
 """
 
 from __future__ import annotations
@@ -25,6 +28,26 @@ DATA = FOLDER / "identify"
 SEASONS = {"july": "2026-07-01 00:00", "january": "2026-01-07 00:00"}
 # the targets: validation RMSE below 1.0 K free-run and 0.7 K 24 h ahead in every zone
 TARGET_K = {"free_run": 1.0, "ahead_24h": 0.7}
+# the identified buildings, by the data they were fitted to: the file's suffix, the data
+# scenario's suffix, the scenario it is validated in (by season), its template (by
+# season) and whether the fit recorded in it meets the targets in every zone (January's
+# fit to the experiment misses the 24-h target in four zones, docs/identify.md)
+FITS = {
+    "thermostat": {
+        "suffix": "",
+        "data": "3w-smooth",
+        "scenario": "small-office-chicago-{season}.yaml",
+        "template": {"july": "3r2c", "january": "2r2c"},
+        "meets_targets": True,
+    },
+    "excitation": {
+        "suffix": "-excitation",
+        "data": "3w-excitation",
+        "scenario": "small-office-chicago-{season}-identified.yaml",
+        "template": {"july": "3r2c", "january": "3r2c"},
+        "meets_targets": False,
+    },
+}
 
 
 def _yaml(path: Path) -> dict:
@@ -89,15 +112,39 @@ def _recorded_validation(text: str) -> dict[tuple[str, str], float]:
 
 
 @pytest.mark.parametrize("season", SEASONS)
-def test_the_identified_buildings_are_accepted_as_the_controllers_model(season):
-    path = DATA / f"identified-{season}.yaml"
+def test_the_experiment_is_the_smooth_data_scenario_with_another_controller(season):
+    smooth = _yaml(DATA / f"small-office-chicago-{season}-3w-smooth.yaml")
+    path = DATA / f"small-office-chicago-{season}-3w-excitation.yaml"
+    exc = _yaml(path)
+    assert exc["controller"].pop("kind") == "excitation"
+    assert exc["controller"].pop("excitation") == {
+        "seed": 1,
+        "hold_min": "1h",
+        "hold_max": "4h",
+        "guard_c": [18.0, 28.0],
+    }
+    assert smooth["controller"].pop("kind") == "thermostat"
+    smooth["controller"].pop("thermostat")
+    assert exc["controller"] == smooth["controller"]
+    for key in set(exc) | set(smooth):
+        if key not in ("name", "description", "controller"):
+            assert exc[key] == smooth[key], key
+    assert "ok (2016 steps of 15min" in _validate(str(path))
+
+
+@pytest.mark.parametrize("fit", FITS)
+@pytest.mark.parametrize("season", SEASONS)
+def test_the_identified_buildings_are_accepted_as_the_controllers_model(season, fit):
+    spec = FITS[fit]
+    name = f"identified-{season}{spec['suffix']}.yaml"
+    path = DATA / name
     building = _yaml(path)["building"]
     base = _yaml(FOLDER / f"small-office-chicago-{season}.yaml")["building"]
     assert list(building["zones"]) == list(base["zones"])
     out = _validate(
-        str(FOLDER / f"small-office-chicago-{season}.yaml"),
+        str(FOLDER / spec["scenario"].format(season=season)),
         "--set",
-        f"controller.model={{building: identify/identified-{season}.yaml}}",
+        f"controller.model={{building: identify/{name}}}",
     )
     assert "ok (672 steps of 15min" in out
     # fitted on the data scenario's weeks: training the first 14 days, validation the last 7
@@ -105,9 +152,11 @@ def test_the_identified_buildings_are_accepted_as_the_controllers_model(season):
     start = pd.Timestamp(SEASONS[season], tz="America/Chicago")
     assert f"# training: {start.isoformat()} … " in text
     assert f"# validation: {(start + pd.Timedelta(days=14)).isoformat()} … " in text
-    assert f"small-office-chicago-{season}-3w-smooth.yaml" in text.split("\n")[1]
-    # the fit recorded in the file meets the targets in every zone
-    recorded = _recorded_validation(text)
-    assert {z for z, _ in recorded} == set(base["zones"])
-    for (zone, kind), rmse_k in recorded.items():
-        assert rmse_k < TARGET_K[kind], (zone, kind, rmse_k)
+    assert f"small-office-chicago-{season}-{spec['data']}.yaml" in text.split("\n")[1]
+    assert f"# template: {spec['template'][season]}\n" in text
+    if spec["meets_targets"]:
+        # the fit recorded in the file meets the targets in every zone
+        recorded = _recorded_validation(text)
+        assert {z for z, _ in recorded} == set(base["zones"])
+        for (zone, kind), rmse_k in recorded.items():
+            assert rmse_k < TARGET_K[kind], (zone, kind, rmse_k)
