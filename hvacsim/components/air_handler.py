@@ -32,7 +32,7 @@ step ``(zones,)`` or several ``(steps, zones)``).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -359,6 +359,43 @@ class AirHandler:
     def scaled_flows(self, flow_kg_s: np.ndarray, scale: float) -> np.ndarray:
         """Move the flows from the minimum towards ``flow_kg_s`` by ``scale`` ∈ [0, 1]."""
         return self.flow_min_kg_s + scale * (flow_kg_s - self.flow_min_kg_s)
+
+    def flows_within_limit(
+        self,
+        flow_kg_s: np.ndarray,
+        power_kw: Callable[[np.ndarray], float],
+        xtol: float = 1e-12,
+    ) -> tuple[np.ndarray, float | None]:
+        """Scale the flows down together towards u_min until ``power_kw(flows)`` ≤ P_H,max.
+
+        Parameters
+        ----------
+        flow_kg_s
+            The flows wanted [kg/s].
+        power_kw
+            The power the limit applies to, of the flows [kW] (the fans alone, or the
+            fans and the chiller at given temperatures).
+        xtol
+            Tolerance of the scale (Brent's method).
+
+        Returns
+        -------
+        tuple
+            The flows and the scale s ∈ [0, 1] that :meth:`scaled_flows` applied: the flows
+            themselves and 1.0 where they respect the limit; the flows themselves and None
+            where even the minimum flows (s = 0) do not, which is the caller's to handle.
+        """
+        from scipy.optimize import brentq
+
+        def excess(scale: float) -> float:
+            return float(power_kw(self.scaled_flows(flow_kg_s, scale))) - self.power_max_kw
+
+        if excess(1.0) <= 0.0:
+            return flow_kg_s, 1.0
+        if excess(0.0) >= 0.0:
+            return flow_kg_s, None
+        s = float(brentq(excess, 0.0, 1.0, xtol=xtol))
+        return self.scaled_flows(flow_kg_s, s), s
 
     def parameters(self) -> dict[str, Any]:
         """Return the parameters as plain data (lists for the per-zone arrays)."""

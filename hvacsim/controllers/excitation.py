@@ -35,7 +35,6 @@ import math
 import time
 
 import numpy as np
-from scipy.optimize import brentq
 
 from hvacsim.components.air_handler import AirHandler
 from hvacsim.scenario import Scenario, parse_duration
@@ -188,20 +187,18 @@ class Excitation:
     @staticmethod
     def _fit_fans(ahu: AirHandler, flow: np.ndarray) -> np.ndarray:
         """Scale the flows down together towards u_min until the fans fit in P_H,max."""
-
-        def excess(scale: float) -> float:
-            return float(ahu.fan_power_kw(ahu.scaled_flows(flow, scale))) - ahu.power_max_kw
-
-        if excess(1.0) <= 0.0:
-            return flow
-        if excess(0.0) >= 0.0:
+        fitted, scale = ahu.flows_within_limit(flow, ahu.fan_power_kw)
+        if scale is None:
             raise ValueError(
                 "the fans at the zones' minimum flows exceed hvac_power_max_kw: the "
                 "excitation cannot run this building"
             )
-        s = brentq(excess, 0.0, 1.0, xtol=1e-12)
-        log.info("excitation: flows scaled to %.3f of their levels for the fans' power limit", s)
-        return ahu.scaled_flows(flow, s)
+        if scale < 1.0:
+            log.info(
+                "excitation: flows scaled to %.3f of their levels for the fans' power limit",
+                scale,
+            )
+        return fitted
 
 
 def make_excitation(scenario: Scenario, structure: Structure, solver: object = None) -> Excitation:

@@ -14,7 +14,6 @@ import time
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.optimize import brentq
 
 from hvacsim.estimators import Estimator, FullStateEstimator
 from hvacsim.mpc import model as mpc_model
@@ -54,12 +53,10 @@ def safe_rule(st: Structure, data: StepData) -> Control:
         cold = ~np.isnan(data.temp_min_c[0]) & (rooms < lo)
         heat = np.where(cold, st.heat_pumps.capacity_kw, 0.0)
 
-    def excess(scale: float) -> float:
-        return ahu.power_kw(ahu.scaled_flows(flow, scale), rooms, t_out) - ahu.power_max_kw
-
-    if hot.any() and excess(1.0) > 0 and excess(0.0) < 0:
-        s = brentq(excess, 0.0, 1.0, xtol=1e-9)
-        flow = ahu.scaled_flows(flow, s)
+    # where even the minimum flows exceed the limit, the flows stay as they are (the plant
+    # limits them); without a hot zone they are the minimum flows
+    flow, s = ahu.flows_within_limit(flow, lambda f: ahu.power_kw(f, rooms, t_out), xtol=1e-9)
+    if s is not None and s < 1.0:
         log.info("safe rule: flows scaled to %.3f of full to respect hvac_power_max_kw", s)
     return Control(flow_kg_s=flow, battery_power_kw=0.0, heat_kw=heat)
 

@@ -39,7 +39,6 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from hvacsim.components.air_handler import AirHandler
 from hvacsim.components.battery import Battery
@@ -123,19 +122,11 @@ def limit_hvac_power(
     """Scale the flows [kg/s] down together towards u_min until P_H ≤ P_H,max.
 
     The power is taken at the given room and outdoor temperatures [°C]; flows that
-    already respect the limit are returned unchanged.
+    already respect the limit are returned unchanged, and the minimum flows where even
+    they exceed it.
     """
-
-    def excess(scale: float) -> float:
-        flows = ahu.scaled_flows(flow_kg_s, scale)
-        return float(ahu.power_kw(flows, rooms_c, t_out_c)) - ahu.power_max_kw
-
-    if excess(1.0) <= 0.0:
-        return flow_kg_s
-    if excess(0.0) >= 0.0:  # even the minimum flow is too much: run at the minimum
-        return ahu.flow_min_kg_s.copy()
-    s = brentq(excess, 0.0, 1.0, xtol=1e-12)
-    return ahu.scaled_flows(flow_kg_s, s)
+    flows, scale = ahu.flows_within_limit(flow_kg_s, lambda f: ahu.power_kw(f, rooms_c, t_out_c))
+    return ahu.flow_min_kg_s.copy() if scale is None else flows
 
 
 def pi_flow(
