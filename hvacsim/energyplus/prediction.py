@@ -23,7 +23,7 @@ import pandas as pd
 
 from hvacsim.io import results
 from hvacsim.physics import rc_network
-from hvacsim.scenario import Scenario
+from hvacsim.scenario import PREDICTIVE_KINDS, Scenario
 from hvacsim.system import Control, Measurement, StepData
 
 __all__ = ["one_step_errors", "one_step_predictions"]
@@ -54,13 +54,14 @@ def one_step_predictions(scenario: Scenario, trace: pd.DataFrame) -> pd.DataFram
     Raises
     ------
     ValueError
-        If the controller has no model (the thermostat).
+        If the controller has no model (the thermostat, the excitation experiment).
     """
     from hvacsim.controllers import predictive_parts
     from hvacsim.simulate import structure_of
 
-    if scenario.controller.kind == "thermostat":
-        raise ValueError("the thermostat predicts nothing: no one-step prediction")
+    kind = scenario.controller.kind
+    if kind not in PREDICTIVE_KINDS:
+        raise ValueError(f"the {kind} controller predicts nothing: no one-step prediction")
     structure = structure_of(scenario)
     model, estimator = predictive_parts(scenario, structure)
     zones = list(structure.thermal.zone_names)

@@ -72,3 +72,10 @@ def test_the_errors_of_a_run_and_the_command(tmp_path, capsys):
     ).out_dir
     assert main(["prediction", str(thermostat)]) == 2
     assert "predicts nothing" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("kind", ["thermostat", "excitation"])
+def test_a_controller_that_predicts_nothing_has_no_one_step_prediction(scenarios_dir, kind):
+    sc = load_scenario(scenarios_dir / "smoke.yaml", [f"controller.kind={kind}"])
+    with pytest.raises(ValueError, match=f"the {kind} controller predicts nothing"):
+        one_step_predictions(sc, pd.DataFrame())
