@@ -18,7 +18,14 @@ from hvacsim.errors import HvacsimError, ScenarioError
 from hvacsim.io import results
 from hvacsim.kpis import bill_kpis, boptest_kpis, compute_kpis
 from hvacsim.report import REPORT, write_report
-from hvacsim.scenario import Scenario, data_file_keys, dump_scenario, parse_duration, value_at
+from hvacsim.scenario import (
+    PREDICTIVE_KINDS,
+    Scenario,
+    data_file_keys,
+    dump_scenario,
+    parse_duration,
+    value_at,
+)
 from hvacsim.simulate import ClosedLoop, StepRecord
 from hvacsim.system import Measurement
 
@@ -665,7 +672,7 @@ def plan_node_names(loop: ClosedLoop) -> list[str]:
 
 def _predicts(loop: ClosedLoop) -> bool:
     """Whether the loop's controller predicts with a model (and so makes plans): the MPCs."""
-    return hasattr(loop.controller, "model_node_names")
+    return loop.scenario.controller.kind in PREDICTIVE_KINDS
 
 
 def _write_plan(out: Path, loop: ClosedLoop, nodes: list[str], zones: list[str]) -> None:
