@@ -8,6 +8,7 @@ no shared disk, the owner of the sweep folder writes the files.
 
 from __future__ import annotations
 
+import contextlib
 import copy
 import ctypes
 import os
@@ -19,6 +20,7 @@ import tempfile
 import threading
 import time
 import traceback
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -91,6 +93,28 @@ def die_with_parent(parent_pid: int) -> None:
     ).start()
 
 
+@contextlib.contextmanager
+def _temporary_files_in(folder: Path) -> Iterator[None]:
+    """Send every temporary file the case's libraries make into ``folder``.
+
+    Pyomo's NL files and the compiler that ``ctypes.util.find_library`` runs write to
+    the system's temporary folder (``tempfile.gettempdir()``, ``TMPDIR`` for child
+    processes). Inside the case's folder they go with it, also when the worker is told
+    to end in the middle of a case.
+    """
+    folder.mkdir()
+    saved_dir, saved_env = tempfile.tempdir, os.environ.get("TMPDIR")
+    tempfile.tempdir = os.environ["TMPDIR"] = str(folder)
+    try:
+        yield
+    finally:
+        tempfile.tempdir = saved_dir
+        if saved_env is None:
+            os.environ.pop("TMPDIR", None)
+        else:
+            os.environ["TMPDIR"] = saved_env
+
+
 def make_task(
     case_id: str,
     scenario_data: dict[str, Any],
@@ -156,9 +180,6 @@ def execute_case(task: dict[str, Any]) -> dict[str, Any]:
         failed case, whatever had been written, e.g. run.log). A failure of the case
         itself is returned, not raised.
     """
-    from hvacsim.runner import run_scenario
-    from hvacsim.scenario import assign, validate_data
-
     global _CASE_TMP
     with _LOCK, tempfile.TemporaryDirectory(prefix="hvacsim-case-") as tmp:
         _CASE_TMP = tmp
@@ -166,16 +187,8 @@ def execute_case(task: dict[str, Any]) -> dict[str, Any]:
         run_dir = Path(tmp) / "run"
         status, error, tb = "ok", "", ""
         try:
-            data = copy.deepcopy(task["scenario_data"])
-            if task.get("data_files"):
-                inputs = Path(tmp) / "inputs"
-                inputs.mkdir()
-                for key, f in task["data_files"].items():
-                    p = inputs / f"{key}-{Path(f['name']).name}"
-                    p.write_bytes(f["content"])
-                    assign(data, key, str(p))
-            scenario = validate_data(data, file=f"case {task['case_id']}")
-            run_scenario(scenario, run_dir, force=True, plots=task["plots"])
+            with _temporary_files_in(Path(tmp) / "tmp"):
+                _run_case(task, Path(tmp), run_dir)
         except Exception as exc:  # the case failed; the worker goes on
             status, error = "failed", f"{type(exc).__name__}: {exc}"
             tb = traceback.format_exc()
@@ -198,3 +211,20 @@ def execute_case(task: dict[str, Any]) -> dict[str, Any]:
         "worker": f"{socket.gethostname()}:{os.getpid()}",
         "hvacsim_version": hvacsim.__version__,
     }
+
+
+def _run_case(task: dict[str, Any], folder: Path, run_dir: Path) -> None:
+    """Write the task's data files into ``folder``, then run its scenario into ``run_dir``."""
+    from hvacsim.runner import run_scenario
+    from hvacsim.scenario import assign, validate_data
+
+    data = copy.deepcopy(task["scenario_data"])
+    if task.get("data_files"):
+        inputs = folder / "inputs"
+        inputs.mkdir()
+        for key, f in task["data_files"].items():
+            p = inputs / f"{key}-{Path(f['name']).name}"
+            p.write_bytes(f["content"])
+            assign(data, key, str(p))
+    scenario = validate_data(data, file=f"case {task['case_id']}")
+    run_scenario(scenario, run_dir, force=True, plots=task["plots"])
