@@ -396,6 +396,24 @@ def parse_duration(text: str) -> pd.Timedelta:
     return td
 
 
+def _parse_duration_or_zero(text: str) -> pd.Timedelta:
+    """Parse a duration with a unit that may also be zero, such as '0h' or '2h'.
+
+    Raises
+    ------
+    ValueError
+        As :func:`parse_duration` for anything but a zero duration with a unit.
+    """
+    if isinstance(text, str) and _DURATION.match(text):
+        try:
+            td = pd.Timedelta(_DAYS.sub("D", text.strip()))
+        except (ValueError, TypeError):
+            td = None
+        if td is not None and td == pd.Timedelta(0):
+            return td
+    return parse_duration(text)
+
+
 def _why_no_date(text: Any) -> str:
     """Return ``' (month must be in 1..12)'``, say, for text shaped as a date that is none."""
     if not isinstance(text, str) or not re.match(r"^\s*\d{4}-\d{1,2}-\d{1,2}", text):
@@ -1451,6 +1469,38 @@ class ReductionConfig(_Model):
         return self
 
 
+class StagesConfig(_Model):
+    """A multi-rate prediction window for the NL-EMPC (docs/model.md, Multi-rate window).
+
+    The window's first ``fine`` is planned at the plant's step (time.step), the rest in
+    stages of ``coarse`` each (the last one shorter where the window leaves less), each
+    discretised exactly over its length. A coarse stage holds the supply-air flows, the
+    heat and the battery power over its length and sees the comfort band at its end; the
+    plan is expanded back to the plant's steps.
+    """
+
+    fine: str = Field(
+        description="the first part of the window, planned at the plant's step: a whole "
+        "number of steps of time.step (0h: none), shorter than the window"
+    )
+    coarse: str = Field(
+        description="length of each stage after it: a whole number of steps of time.step, "
+        "longer than one step; the window's last stage may be shorter"
+    )
+
+    @field_validator("fine")
+    @classmethod
+    def _fine(cls, v: str) -> str:
+        _parse_duration_or_zero(v)
+        return v
+
+    @field_validator("coarse")
+    @classmethod
+    def _coarse(cls, v: str) -> str:
+        parse_duration(v)
+        return v
+
+
 class EnergyPlusReference(_Model):
     """A building model that the EnergyPlus package ships, by name."""
 
@@ -1607,6 +1657,11 @@ class ControllerConfig(_Model):
         description="MPC kinds: predict with a reduced-order model of the building's network "
         "(ReductionConfig); null: the full network",
     )
+    stages: StagesConfig | None = Field(
+        default=None,
+        description="nl-empc: a multi-rate window, its first part at the plant's step and the "
+        "rest in longer stages (StagesConfig); null: every stage one plant step",
+    )
 
     @model_validator(mode="after")
     def _model_needs_an_mpc(self) -> ControllerConfig:
@@ -1622,6 +1677,17 @@ class ControllerConfig(_Model):
                 "reduction",
                 "controller.reduction applies to the MPC kinds (nl-empc, linear-mpc); the "
                 f"{self.kind} predicts nothing",
+            )
+        if self.stages is not None and self.kind != "nl-empc":
+            raise KeyedError(
+                "stages",
+                "controller.stages (a multi-rate window) applies to controller.kind nl-empc "
+                f"only; the {self.kind} "
+                + (
+                    "plans every step at time.step"
+                    if self.kind in PREDICTIVE_KINDS
+                    else "predicts nothing"
+                ),
             )
         return self
 
@@ -1720,6 +1786,60 @@ class Scenario(_Model):
                 "controller.reduction.order",
                 f"controller.reduction.order ({red.order}) exceeds the {nodes} nodes of the "
                 "building's network: a reduced model has fewer states than the network",
+            )
+        return self
+
+    @model_validator(mode="after")
+    def _stages(self) -> Scenario:
+        """Check controller.stages against the step, the window and the tariff."""
+        stages = self.controller.stages
+        if stages is None:
+            return self
+        t, step = self.time, self.time.step_td
+        fine, coarse = _parse_duration_or_zero(stages.fine), parse_duration(stages.coarse)
+        if fine % step != pd.Timedelta(0):
+            raise KeyedError(
+                "controller.stages.fine",
+                f"controller.stages.fine ({stages.fine}) is not a whole number of steps of "
+                f"time.step ({t.step}): expected a multiple of it (0h: no fine part)",
+            )
+        if coarse <= step:
+            raise KeyedError(
+                "controller.stages.coarse",
+                f"controller.stages.coarse ({stages.coarse}) is not longer than time.step "
+                f"({t.step}): a stage of one step is what the window has without "
+                "controller.stages; expected two steps or more (a multiple of the step)",
+            )
+        if coarse % step != pd.Timedelta(0):
+            raise KeyedError(
+                "controller.stages.coarse",
+                f"controller.stages.coarse ({stages.coarse}) is not a whole number of steps "
+                f"of time.step ({t.step}): expected a multiple of it",
+            )
+        if self.controller.horizon_mode == "shrinking":
+            window = t.duration_td
+            what = (
+                f"the first window, the whole run (time.duration {t.duration}, "
+                "controller.horizon_mode shrinking)"
+            )
+        else:
+            window = parse_duration(self.controller.horizon)
+            what = f"the window (controller.horizon {self.controller.horizon})"
+        if fine >= window:
+            raise KeyedError(
+                "controller.stages.fine",
+                f"controller.stages.fine ({stages.fine}) is not shorter than {what}: the "
+                "window would have no coarse stage; expected a shorter fine part, or no "
+                "controller.stages",
+            )
+        if self.tariff.demand_charge_per_kw > 0:
+            raise KeyedError(
+                "controller.stages",
+                "controller.stages cannot be used with a demand charge (tariff."
+                f"demand_charge_per_kw {self.tariff.demand_charge_per_kw:g}): a coarse stage "
+                "plans the mean power over its length, which hides the peak of one "
+                f"tariff.demand_interval ({self.tariff.demand_interval}) that the charge "
+                "bills; remove controller.stages or the demand charge",
             )
         return self
 
@@ -1834,6 +1954,22 @@ class Scenario(_Model):
     def horizon_steps(self) -> int:
         """Steps in the prediction window W [-]."""
         return int(parse_duration(self.controller.horizon) / self.time.step_td)
+
+    @property
+    def stage_steps(self) -> tuple[int, int] | None:
+        """Steps of time.step in controller.stages: (fine, coarse); None without it [-].
+
+        The window's first ``fine`` steps are one plant step each, the stages after them
+        ``coarse`` plant steps each (the last one shorter where the window leaves less).
+        """
+        stages = self.controller.stages
+        if stages is None:
+            return None
+        step = self.time.step_td
+        return (
+            int(_parse_duration_or_zero(stages.fine) / step),
+            int(parse_duration(stages.coarse) / step),
+        )
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data with every default filled in (what scenario.resolved.yaml holds)."""

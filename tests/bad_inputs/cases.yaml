@@ -530,6 +530,27 @@
 - file: controller-reduction-tolerance-zero.yaml
   fragment: "Input should be greater than 0"
   key: 'controller.reduction.tolerance_k'
+- file: controller-stages-linear-mpc.yaml
+  fragment: "applies to controller.kind nl-empc only; the linear-mpc"
+  key: 'controller.stages'
+- file: controller-stages-thermostat.yaml
+  fragment: "applies to controller.kind nl-empc only; the thermostat predicts nothing"
+  key: 'controller.stages'
+- file: controller-stages-fine-not-whole-steps.yaml
+  fragment: "controller.stages.fine (50min) is not a whole number of steps of time.step (15min)"
+  key: 'controller.stages.fine'
+- file: controller-stages-coarse-not-longer.yaml
+  fragment: "controller.stages.coarse (15min) is not longer than time.step (15min)"
+  key: 'controller.stages.coarse'
+- file: controller-stages-coarse-not-whole-steps.yaml
+  fragment: "controller.stages.coarse (40min) is not a whole number of steps of time.step (15min)"
+  key: 'controller.stages.coarse'
+- file: controller-stages-fine-not-shorter-than-horizon.yaml
+  fragment: "controller.stages.fine (3h) is not shorter than the window (controller.horizon 3h)"
+  key: 'controller.stages.fine'
+- file: controller-stages-demand-charge.yaml
+  fragment: "controller.stages cannot be used with a demand charge"
+  key: 'controller.stages'
 - file: controller-excitation-hold-not-steps.yaml
   fragment: "is not a whole number of steps of time.step (15min)"
   key: 'controller.excitation.hold_min'
