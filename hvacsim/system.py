@@ -20,6 +20,7 @@ from hvacsim.components.air_handler import AirHandler
 from hvacsim.components.battery import Battery
 from hvacsim.components.cop import COPModel
 from hvacsim.components.heat_pump import HeatPumps
+from hvacsim.mpc.stages import StageGrid, Stages
 from hvacsim.physics.rc_network import DiscreteModel
 
 __all__ = [
@@ -62,6 +63,9 @@ class Structure:
     chiller_cop
         The chiller's COP as a function of the outdoor temperature, or None: the
         constant ``air_handler.cop`` (a number in the scenario, the paper's).
+    stages
+        A multi-rate window (``controller.stages``, :mod:`hvacsim.mpc.stages`), or None:
+        every stage of the NL-EMPC's window is one step.
     """
 
     thermal: DiscreteModel
@@ -73,6 +77,12 @@ class Structure:
     move_penalty_per_kg2_s2: float = 0.0
     heat_pumps: HeatPumps | None = None
     chiller_cop: COPModel | None = None
+    stages: Stages | None = None
+
+    @property
+    def stage_grid(self) -> StageGrid | None:
+        """The stages of the window (None: one per step)."""
+        return None if self.stages is None else self.stages.grid(self.horizon_steps)
 
     def air_handler_at(self, outdoor_temp_c: float) -> AirHandler:
         """Return the air handlers with the chiller's COP at ``outdoor_temp_c`` [°C].

@@ -260,13 +260,17 @@ class Battery(BaseModel):
         raise NotImplementedError
 
     # ---------------------------------------------------------------- MPC model
-    def add_to_model(self, mdl: Any, dt_h: float) -> None:
+    def add_to_model(
+        self, mdl: Any, dt_h: float, stage_steps: tuple[int, ...] | None = None
+    ) -> None:
         """Add the battery to an MPC model over the steps ``mdl.K`` and states ``mdl.J``.
 
         Declares the SOC ``soc[j]`` (bounded on the predicted states only: the measured
         SOC is what it is, held by ``initial_soc`` at the datum ``soc0``), the power
         variables, the expression ``pbat[k]`` (net power, > 0 charging) and the
-        constraints ``soc_dynamics[k]``.
+        constraints ``soc_dynamics[k]``. With ``stage_steps`` (a multi-rate window,
+        :mod:`hvacsim.mpc.stages`) step k lasts ``stage_steps[k]`` steps of ``dt_h`` with
+        its power held: SOC⁺ = (1 − ν)ⁿ SOC + Σ_{j<n} (1 − ν)ʲ stored_kw · τ / Q, exact.
 
         Where the terminal rule adds something (:meth:`terminal_in_model`) also the datum
         ``wend[j]`` (1 at the window's terminal state, 0 elsewhere, over the states J1; see
@@ -288,11 +292,21 @@ class Battery(BaseModel):
         self._add_power(mdl)
         keep = 1.0 - self.decay_per_step
 
-        @mdl.Constraint(mdl.K)
-        def soc_dynamics(b, k):
-            return b.soc[k + 1] == keep * b.soc[k] + self._stored_term(b, k) * dt_h / (
-                self.capacity_kwh
-            )
+        if stage_steps is None:
+
+            @mdl.Constraint(mdl.K)
+            def soc_dynamics(b, k):
+                return b.soc[k + 1] == keep * b.soc[k] + self._stored_term(b, k) * dt_h / (
+                    self.capacity_kwh
+                )
+
+        else:
+
+            @mdl.Constraint(mdl.K)
+            def soc_dynamics(b, k):
+                n = stage_steps[k]
+                gain = sum(keep**j for j in range(n)) * dt_h / self.capacity_kwh
+                return b.soc[k + 1] == keep**n * b.soc[k] + self._stored_term(b, k) * gain
 
         @mdl.Constraint()
         def initial_soc(b):

@@ -21,6 +21,7 @@ import numpy as np
 
 from hvacsim.controllers.base import Controller
 from hvacsim.errors import ScenarioError
+from hvacsim.mpc.stages import Stages
 from hvacsim.physics import rc_network, reduction
 from hvacsim.physics.reduction import Reduction
 from hvacsim.system import Structure
@@ -105,7 +106,8 @@ def prediction_model(
     entries of A, B and E below ``controller.prune_below`` of their reference left out
     (the plant keeps the exact model; see :func:`hvacsim.physics.rc_network.pruned`),
     reduced to fewer states with ``controller.reduction``
-    (:func:`hvacsim.physics.reduction.reduce_model`).
+    (:func:`hvacsim.physics.reduction.reduce_model`), its window cut into stages with
+    ``controller.stages`` (:mod:`hvacsim.mpc.stages`).
 
     Raises
     ------
@@ -141,6 +143,9 @@ def prediction_model(
                 pruning.summary(),
             )
         structure = replace(structure, thermal=thermal)
+    steps = scenario.stage_steps
+    if steps is not None:  # controller.stages: a multi-rate window (hvacsim.mpc.stages)
+        structure = replace(structure, stages=Stages(*steps, prune_below=tol))
     cfg = scenario.controller.reduction
     if cfg is None:
         return structure, None

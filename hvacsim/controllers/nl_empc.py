@@ -138,7 +138,7 @@ class RecedingHorizonMPC:
         if result.usable:
             if result.values is None or result.objective is None:
                 raise RuntimeError(f"a solve ended {result.status} without a solution")
-            plan = mpc_model.plan_from_values(st, result.values, result.objective, powers)
+            plan = mpc_model.plan_from_values(st, result.values, result.objective, powers, data)
             self._previous = plan
             control = plan.first_control()
             status, objective = result.status, plan.objective

@@ -199,6 +199,8 @@ def build_model(st: Structure, lm: LinearisedModel) -> pyo.ConcreteModel:
     tangent powers (the fan's can be negative), ``hvac_power_kw`` the modelled
     p_H ≥ max(0, their sum).
     """
+    if st.stages is not None:  # the schema gives controller.stages to nl-empc only
+        raise ValueError("the linear MPC plans every step: it has no multi-rate window")
     th = st.thermal
     n, m = len(th.node_names), len(th.zone_names)
     room = th.zone_index

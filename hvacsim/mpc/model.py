@@ -34,6 +34,8 @@ import numpy as np
 import pyomo.environ as pyo
 from pyomo.core.expr.numeric_expr import LinearExpression
 
+from hvacsim.mpc.stages import StageGrid, stage_model
+from hvacsim.physics import rc_network
 from hvacsim.system import Plan, StepData, Structure
 
 T_OUT, SOLAR, GAIN = 0, 1, 2
@@ -82,6 +84,17 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     # rooms on a reduced model of 48 states (W = 96)
     a_rows, b_rows = _nonzero_rows(A), _nonzero_rows(B)
     h_rows = None if H is None else _nonzero_rows(H)
+    # a multi-rate window: the rows of each stage length's model (hvacsim.mpc.stages)
+    grid = st.stage_grid
+    lengths = (1,) * st.horizon_steps if grid is None else grid.lengths
+    rows = {1: (a_rows, b_rows, h_rows)}
+    for n in sorted(set(lengths) - {1}):
+        sm = stage_model(th, n, st.stages.prune_below if st.stages is not None else 0.0)
+        rows[n] = (
+            _nonzero_rows(sm.a),
+            _nonzero_rows(sm.b),
+            None if sm.h is None else _nonzero_rows(sm.h),
+        )
 
     # each row as one LinearExpression of its terms, in the order a sum of them would
     # have: summed term by term, Pyomo appends to the growing sum at every term (16 rooms,
@@ -89,12 +102,13 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     # 1.02-1.13 s; the same NL file, the paper cases' traces unchanged to the bit)
     @mdl.Constraint(mdl.K, mdl.N)
     def dynamics(b, k, i):
-        coefs = [a for _, a in a_rows[i]] + [c for _, c in b_rows[i]] + [1.0]
-        terms = [b.x[k, j] for j, _ in a_rows[i]] + [b.v[k, z] for z, _ in b_rows[i]]
+        ar, br, hr = rows[lengths[k]]
+        coefs = [a for _, a in ar[i]] + [c for _, c in br[i]] + [1.0]
+        terms = [b.x[k, j] for j, _ in ar[i]] + [b.v[k, z] for z, _ in br[i]]
         terms.append(b.w[k, i])
-        if h_rows is not None:
-            coefs += [c for _, c in h_rows[i]]
-            terms += [b.qh[k, z] for z, _ in h_rows[i]]
+        if hr is not None:
+            coefs += [c for _, c in hr[i]]
+            terms += [b.qh[k, z] for z, _ in hr[i]]
         return b.x[k + 1, i] == LinearExpression(linear_coefs=coefs, linear_vars=terms)
 
     @mdl.Expression(mdl.K)
@@ -129,7 +143,16 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     add_battery(mdl, st)
     add_grid_comfort_and_objective(mdl, st, lambda k: mdl.hvac[k])
     mdl.time_first_index = set(TIME_FIRST_INDEX)
+    # the stages whose solution moves one stage on with the window (solver's warm start):
+    # the one-step stages at the window's start; all of them without stages
+    mdl.shifting_stages = None if grid is None else grid.fine_count
     return mdl
+
+
+def model_steps(st: Structure) -> int:
+    """Return the number of stages of the model's window: W, or S with a multi-rate one."""
+    grid = st.stage_grid
+    return st.horizon_steps if grid is None else grid.count
 
 
 # components indexed by the time step first (for shifting a solution forward)
@@ -197,10 +220,11 @@ def add_heating(mdl: pyo.ConcreteModel, st: Structure) -> None:
 def declare_sets(mdl: pyo.ConcreteModel, st: Structure) -> None:
     """Declare the index sets of the window.
 
-    Steps K = 0…W−1, states J = 0…W and J1 = 1…W, nodes N, zones Z and disturbances D.
+    Steps K = 0…W−1, states J = 0…W and J1 = 1…W, nodes N, zones Z and disturbances D;
+    with a multi-rate window W is its number of stages.
     """
     th = st.thermal
-    n, m, W = len(th.node_names), len(th.zone_names), st.horizon_steps
+    n, m, W = len(th.node_names), len(th.zone_names), model_steps(st)
     mdl.K = pyo.RangeSet(0, W - 1)
     mdl.J = pyo.RangeSet(0, W)
     mdl.J1 = pyo.RangeSet(1, W)
@@ -260,7 +284,8 @@ def add_battery(mdl: pyo.ConcreteModel, st: Structure) -> None:
     See :meth:`hvacsim.components.battery.Battery.add_to_model`.
     """
     if st.battery is not None:
-        st.battery.add_to_model(mdl, st.dt_h)
+        grid = st.stage_grid
+        st.battery.add_to_model(mdl, st.dt_h, None if grid is None else grid.lengths)
 
 
 def add_grid_comfort_and_objective(
@@ -300,10 +325,19 @@ def add_grid_comfort_and_objective(
     def comfort_high(b, j, z):
         return b.s[j, z] >= b.wmax[j, z] * (b.x[j, room[z]] - b.tmax[j, z])
 
+    grid = st.stage_grid
+    if grid is not None and st.demand_charge_per_kw > 0:
+        raise ValueError("a multi-rate window cannot bill a demand charge (stage means)")
+
     @mdl.Expression()
     def energy_cost(b):
-        return sum(b.price[k] * b.pgrid[k] for k in b.K) * dt_h
+        if grid is None:
+            return sum(b.price[k] * b.pgrid[k] for k in b.K) * dt_h
+        n = grid.lengths  # a stage of n steps buys its power for n τ
+        return sum(b.price[k] * b.pgrid[k] * n[k] for k in b.K) * dt_h
 
+    # with stages, wmin and wmax count the steps of a stage that have the limit, so that
+    # the slack of a stage's end weighs as many steps (staged_data_values)
     @mdl.Expression()
     def comfort_cost(b):
         return st.comfort_penalty_per_kh * dt_h * sum(b.s[j, z] for j in b.J1 for z in b.Z)
@@ -398,6 +432,9 @@ def data_values(st: Structure, data: StepData, x0: np.ndarray) -> dict[str, np.n
     W = st.horizon_steps
     if data.horizon_steps != W:
         raise ValueError(f"step data has {data.horizon_steps} steps, the model {W}")
+    grid = st.stage_grid
+    if grid is not None:
+        return staged_data_values(st, grid, data, x0)
     lo, hi = np.asarray(data.temp_min_c, dtype=float), np.asarray(data.temp_max_c, dtype=float)
     out = {
         "x0": np.asarray(x0, dtype=float),
@@ -436,6 +473,74 @@ def data_values(st: Structure, data: StepData, x0: np.ndarray) -> dict[str, np.n
             np.zeros(st.n_zones) if applied is None else np.asarray(applied.flow_kg_s, float)
         )
         out["wprev"] = np.asarray(0.0 if applied is None else 1.0)
+    return out
+
+
+def stage_structure(st: Structure, grid: StageGrid) -> Structure:
+    """Return the structure whose one-step formulas write a multi-rate window's stages.
+
+    Its window is the S stages; what differs from stage to stage (the stage's length, its
+    dynamics, the exact forcing) :func:`build_model` and :func:`staged_data_values` add.
+    """
+    return replace(st, stages=None, horizon_steps=grid.count)
+
+
+def stage_data(grid: StageGrid, data: StepData) -> StepData:
+    """Return the step data of a window's stages.
+
+    Each stage's mean disturbances, prices, loads, PV and occupancy, and the strictest
+    comfort limit of its steps (NaN where none of them has one). It has neither billed
+    steps nor an end of the run (:func:`staged_data_values` weighs the terminal state).
+    """
+    return replace(
+        data,
+        disturbances=grid.mean(data.disturbances),
+        price_per_kwh=grid.mean(data.price_per_kwh),
+        load_kw=grid.mean(data.load_kw),
+        pv_kw=grid.mean(data.pv_kw),
+        temp_min_c=_strictest(grid, data.temp_min_c, np.nanmax),
+        temp_max_c=_strictest(grid, data.temp_max_c, np.nanmin),
+        occupied=grid.mean(data.occupied),
+        demand_billed=None,
+        steps_to_end=None,
+    )
+
+
+def _strictest(grid: StageGrid, limits: np.ndarray, pick: Callable) -> np.ndarray:
+    """Each stage's ``pick`` (np.nanmax of lower, np.nanmin of upper limits) of its steps."""
+    limits = np.asarray(limits, dtype=float)
+    out = np.full((grid.count, limits.shape[1]), np.nan)
+    for s, (start, n) in enumerate(zip(grid.starts, grid.lengths, strict=True)):
+        block = limits[start : start + n]
+        has = ~np.isnan(block).all(axis=0)
+        if has.any():
+            out[s, has] = pick(block[:, has], axis=0)
+    return out
+
+
+def staged_data_values(
+    st: Structure, grid: StageGrid, data: StepData, x0: np.ndarray
+) -> dict[str, np.ndarray]:
+    """Give one step's data as the values of a multi-rate model's data variables.
+
+    Those of :func:`stage_data`, except: the forcing w of each stage is the exact
+    Σ_{j<n} A^{n−1−j} E d_{t+j} of its steps; ``wmin``/``wmax`` count the steps of the
+    stage with the limit (the slack of the stage's end weighs that many steps); 1/COP is
+    the stage's mean of the steps' values; the battery's terminal weight goes to the
+    stage that holds the terminal state.
+    """
+    out = data_values(stage_structure(st, grid), stage_data(grid, data), x0)
+    d = np.asarray(data.disturbances, dtype=float)
+    out["w"] = grid.forcing(st.thermal.a, d @ st.thermal.e.T)
+    out["wmin"] = grid.total((~np.isnan(np.asarray(data.temp_min_c, dtype=float))).astype(float))
+    out["wmax"] = grid.total((~np.isnan(np.asarray(data.temp_max_c, dtype=float))).astype(float))
+    t_out = d[:, T_OUT]
+    if st.heat_pumps is not None:
+        out["invcoph"] = grid.mean(st.heat_pumps.inverse_cop(t_out))
+    if st.chiller_cop is not None:
+        out["invcopc"] = grid.mean(np.asarray(st.chiller_inverse_cop(t_out), dtype=float))
+    if st.battery is not None and st.battery.terminal_in_model():
+        out["wend"] = grid.total(st.battery.terminal_weights(st.horizon_steps, data.steps_to_end))
     return out
 
 
@@ -544,6 +649,13 @@ def start_values(
     dict[str, np.ndarray]
         The starting values by variable.
     """
+    stages = st.stage_grid
+    if stages is not None:  # the stages' start: the plan's stage means, from the stage data
+        coarse = None if guess is None else stage_plan(stages, guess)
+        temps_of = None if cold_temps is None else _stage_temps(stages, cold_temps)
+        return start_values(
+            stage_structure(st, stages), stage_data(stages, data), x0, coarse, temps_of
+        )
     W, m = st.horizon_steps, st.n_zones
     ahu = st.air_handler
     soc0 = data.measurement.soc
@@ -688,6 +800,7 @@ def plan_from_values(
     values: dict[str, np.ndarray],
     objective: float,
     powers: PlanPowers = nl_plan_powers,
+    data: StepData | None = None,
 ) -> Plan:
     """Build the plan of a solution.
 
@@ -701,12 +814,21 @@ def plan_from_values(
         The solution's objective value.
     powers : PlanPowers
         Gives the model's fan, chiller and HVAC power of each step [kW].
+    data : StepData or None
+        The step's data; a multi-rate window needs them to bring its plan back to the
+        plant's steps (:func:`expanded_plan`).
 
     Returns
     -------
     Plan
-        The planned trajectories over the window.
+        The planned trajectories over the window, one row per plant step.
     """
+    grid = st.stage_grid
+    if grid is not None:
+        if data is None:
+            raise ValueError("a multi-rate window's plan needs its step data to be expanded")
+        coarse = plan_from_values(stage_structure(st, grid), values, objective, powers)
+        return expanded_plan(st, grid, coarse, values, data)
     W, m = st.horizon_steps, st.n_zones
     fan, chiller, hvac = powers(st, values)  # hvac: the fans' and the chiller's
     heat = heating = None
@@ -736,3 +858,91 @@ def plan_from_values(
         heat_kw=heat,
         heating_power_kw=heating,
     )
+
+
+def _stage_temps(
+    grid: StageGrid, temps: Callable[[np.ndarray], np.ndarray]
+) -> Callable[[np.ndarray], np.ndarray]:
+    """Give the stage states of ``temps`` (step flows -> step temperatures) for stage flows."""
+
+    def of(flows: np.ndarray) -> np.ndarray:
+        return np.asarray(grid.states(temps(grid.held(flows))), dtype=float)
+
+    return of
+
+
+def stage_plan(grid: StageGrid, plan: Plan) -> Plan:
+    """Return a plan over the plant's steps as one over the stages (a warm start).
+
+    States at the stages' boundaries, controls and powers as each stage's mean. (Keeping
+    each later stage's own last values instead, as the multipliers are kept, measured
+    worse: 16 rooms, a reduced model, W = 96, stages 2 h / 1 h, 6 steps: 0.43 s against
+    0.35 s per warm step, median.)
+    """
+    states = {"temps_c", "soc", "slack_k"}
+    fields: dict[str, Any] = {
+        f: grid.states(getattr(plan, f)) if f in states else grid.mean(getattr(plan, f))
+        for f in plan.fields_present()
+    }
+    return replace(plan, **fields)
+
+
+def expanded_plan(
+    st: Structure, grid: StageGrid, coarse: Plan, values: dict[str, np.ndarray], data: StepData
+) -> Plan:
+    """Bring a multi-rate window's plan back to the plant's steps.
+
+    The controls and powers of each stage are held over its steps; the temperatures are
+    the network stepped at the plant's step with the stage's room input v and heat held
+    (:func:`hvacsim.physics.rc_network.step_state`), which meets the model's state at
+    each stage's end; the SOC follows the stage's stored power within the stage; the
+    slack is each step's violation of its own band [K].
+    """
+    th = st.thermal
+    W = grid.horizon_steps
+    v = grid.held(np.asarray(values["v"], dtype=float))
+    heat = None if coarse.heat_kw is None else grid.held(coarse.heat_kw)
+    d = np.asarray(data.disturbances, dtype=float)
+    temps = np.empty((W + 1, len(th.node_names)))
+    temps[0] = coarse.temps_c[0]
+    for j in range(W):
+        temps[j + 1] = rc_network.step_state(
+            th, temps[j], v[j], d[j], None if heat is None else heat[j]
+        )
+    rooms = temps[1:, th.zone_index]
+    lo = np.asarray(data.temp_min_c, dtype=float)
+    hi = np.asarray(data.temp_max_c, dtype=float)
+    violation = np.nan_to_num(np.maximum(0.0, lo - rooms)) + np.nan_to_num(
+        np.maximum(0.0, rooms - hi)
+    )
+    held: dict[str, Any] = {
+        f: grid.held(getattr(coarse, f))
+        for f in coarse.fields_present()
+        if f not in ("temps_c", "soc", "slack_k")
+    }
+    return replace(
+        coarse,
+        **held,
+        temps_c=temps,
+        soc=_soc_within_stages(st, grid, coarse.soc),
+        slack_k=np.vstack([np.zeros((1, st.n_zones)), violation]),
+    )
+
+
+def _soc_within_stages(st: Structure, grid: StageGrid, soc: np.ndarray) -> np.ndarray:
+    """Return the SOC at each plant step of a window whose stages hold the battery's power.
+
+    Within a stage of n steps SOC_j = (1 − ν)ʲ SOC_k + Σ_{i<j} (1 − ν)ⁱ r, r the stored
+    energy per step that takes SOC_k to the stage's end SOC_{k+1}.
+    """
+    if st.battery is None:
+        return np.full(grid.horizon_steps + 1, np.nan)
+    keep = 1.0 - st.battery.decay_per_step
+    out = np.empty(grid.horizon_steps + 1)
+    out[0] = soc[0]
+    for k, (start, n) in enumerate(zip(grid.starts, grid.lengths, strict=True)):
+        powers = keep ** np.arange(n + 1)
+        series = np.concatenate([[0.0], np.cumsum(powers[:-1])])  # Σ_{i<j} keepⁱ, j = 0…n
+        rate = (soc[k + 1] - powers[n] * soc[k]) / series[n]
+        out[start + 1 : start + n + 1] = powers[1:] * soc[k] + series[1:] * rate
+    return out

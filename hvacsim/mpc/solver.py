@@ -555,9 +555,10 @@ class NlpSession:
         self.callbacks = _Callbacks(self.nlp, self.data_idx)
         free = self.callbacks.free
         timed: set[str] = getattr(mdl, "time_first_index", set())
-        shift = self.callbacks.reduced[_shift_map(self.variables, timed)[free]]
+        until: int | None = getattr(mdl, "shifting_stages", None)
+        shift = self.callbacks.reduced[_shift_map(self.variables, timed, until)[free]]
         self.var_shift = np.where(shift >= 0, shift, np.arange(len(free)))
-        self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed)
+        self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed, until)
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._scatter_plans: dict[tuple[str, ...], tuple] = {}
         # one Ipopt problem per set of options, reused from solve to solve (its bounds,
@@ -719,11 +720,14 @@ def _objective(mdl: pyo.ConcreteModel) -> float:
     return float(pyo.value(next(mdl.component_data_objects(pyo.Objective, active=True))))
 
 
-def _shift_map(components: list, timed: set[str]) -> np.ndarray:
+def _shift_map(components: list, timed: set[str], until: int | None = None) -> np.ndarray:
     """For each position, the position of the same component one time step later.
 
     Components whose name is in ``timed`` have the time step as the first element of
-    their index; the last step (and everything else) maps to itself.
+    their index; the last step (and everything else) maps to itself. With ``until`` (a
+    multi-rate window's one-step stages, :mod:`hvacsim.mpc.stages`) only the steps
+    before it move on: a later stage, several steps long, overlaps mostly itself one
+    step later, and its state's nearest one is its own.
     """
     where: dict[tuple, int] = {}
     keys = []
@@ -737,7 +741,7 @@ def _shift_map(components: list, timed: set[str]) -> np.ndarray:
             where[key] = p
     out = np.arange(len(components))
     for p, key in enumerate(keys):
-        if key is not None:
+        if key is not None and (until is None or key[1] < until):
             out[p] = where.get((key[0], key[1] + 1, *key[2:]), p)
     return out
 
