@@ -1481,7 +1481,7 @@ class StagesConfig(_Model):
 
     fine: str = Field(
         description="the first part of the window, planned at the plant's step: a whole "
-        "number of steps of time.step (0h: none), shorter than the window"
+        "number of steps of time.step, at least one, shorter than the window"
     )
     coarse: str = Field(
         description="length of each stage after it: a whole number of steps of time.step, "
@@ -1801,7 +1801,17 @@ class Scenario(_Model):
             raise KeyedError(
                 "controller.stages.fine",
                 f"controller.stages.fine ({stages.fine}) is not a whole number of steps of "
-                f"time.step ({t.step}): expected a multiple of it (0h: no fine part)",
+                f"time.step ({t.step}): expected a multiple of it",
+            )
+        if fine < step:
+            # measured, paper-occupancy-1-battery for a day: 2.7223 -> 2.7692 USD and 1.56 K·h
+            # of discomfort against none; two-zone-heating: +3.1 %, 17.4 K·h
+            raise KeyedError(
+                "controller.stages.fine",
+                f"controller.stages.fine ({stages.fine}) is shorter than one step of "
+                f"time.step ({t.step}): the control the plant applies would be a coarse "
+                "stage's, planned with its room input and powers held for the whole stage; "
+                "expected at least one step (2h is a good start)",
             )
         if coarse <= step:
             raise KeyedError(

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, fields
 
 import numpy as np
+import pandas as pd
 
 from hvacsim.components.heat_pump import HeatPumps
 from hvacsim.controllers import Controller, make_controller
@@ -127,6 +128,11 @@ class ClosedLoop:
         self.first_plan: Plan | None = None
         self.first_data: StepData | None = None
         self.billing_period = billing_periods(self.profiles.index, scenario.tariff.billing_period)
+        # each step's count of steps from its day's start (local midnight)
+        idx = self.profiles.index
+        self.step_of_day = np.asarray(
+            (idx - idx.normalize()) // pd.Timedelta(seconds=self.structure.thermal.dt_s), dtype=int
+        )
         # the highest grid power metered so far in the billing period of the last step [kW]
         # (the demand charge's peak; a new period starts from 0)
         self.peak_kw = 0.0
@@ -167,6 +173,7 @@ class ClosedLoop:
             peak_so_far_kw=self.peak_kw if same_period else 0.0,
             demand_billed=billed,
             steps_to_end=self.n_steps - k,
+            step_of_day=int(self.step_of_day[k]),
         )
 
     def advance(self) -> StepRecord:

@@ -250,6 +250,9 @@ class StepData:
         Steps from step t to the run's end, N − t (None: not known; a controller then
         takes the window's end for it). The battery's terminal rule acts on the state
         min(W, steps_to_end) steps ahead.
+    step_of_day
+        Steps from the day's start (local midnight) to step t (None: not known). A
+        multi-rate window starts its coarse stages on the hour with it.
     """
 
     measurement: Measurement
@@ -263,6 +266,7 @@ class StepData:
     peak_so_far_kw: float = 0.0
     demand_billed: np.ndarray | None = None
     steps_to_end: int | None = None
+    step_of_day: int | None = None
 
     @property
     def horizon_steps(self) -> int:

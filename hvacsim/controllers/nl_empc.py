@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import logging
 import time
-from typing import TYPE_CHECKING
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -79,7 +80,7 @@ class RecedingHorizonMPC:
         self.solver = solver
         self.warm_start = warm_start
         self.estimator: Estimator = estimator if estimator is not None else FullStateEstimator()
-        self._models: dict[int, tuple[Structure, object]] = {}
+        self._models: dict[Any, tuple[Structure, object]] = {}
         self._previous: Plan | None = None  # last plan actually followed
 
     @property
@@ -170,34 +171,49 @@ class RecedingHorizonMPC:
 class NLEMPC(RecedingHorizonMPC):
     """The nonlinear economic MPC controller."""
 
-    def _model_for(self, horizon: int):
-        if horizon not in self._models:
-            st = self.base.with_horizon(horizon)
-            self._models.clear()  # shrinking horizons never come back to a length
-            self._models[horizon] = (st, mpc_model.build_model(st))
-        return self._models[horizon]
+    def _model_for(self, horizon: int, step_of_day: int | None = None):
+        """Return the structure and model of a window of ``horizon`` steps.
+
+        With a multi-rate window, the one whose coarse stages start on the hour for a
+        window that starts ``step_of_day`` steps into the day: one model per alignment,
+        each built once (:mod:`hvacsim.mpc.stages`).
+        """
+        st = self.base.with_horizon(horizon)
+        if st.stages is not None:
+            st = replace(st, stages=st.stages.at(step_of_day))
+        key = (horizon, None if st.stages is None else st.stages.phase)
+        if key not in self._models:
+            if any(h != horizon for h, _ in self._models):
+                self._models.clear()  # shrinking horizons never come back to a length
+            self._models[key] = (st, mpc_model.build_model(st))
+        return self._models[key]
 
     def checkpoint(self) -> dict[str, np.ndarray]:
         """Return what the controller carries to the next step.
 
         That is the plan it follows, the estimator's state and, for the warm start, the
-        last solve's multipliers (arrays; see :meth:`restore`).
+        multipliers of the last usable solve and which model they are of (arrays; see
+        :meth:`restore`).
         """
         out = self._checkpoint_plan()
-        if self._models:
-            ((horizon, (_, mdl)),) = self._models.items()
-            out["horizon"] = np.asarray(horizon)
-            duals = self.solver.warm_state(mdl)
-            if duals is not None:
-                for i, d in enumerate(duals):
-                    out[f"duals.{i}"] = d
+        last = self.solver.last_solved_model()
+        for (horizon, phase), (_, mdl) in self._models.items():
+            if mdl is last or (last is None and len(self._models) == 1):
+                out["horizon"] = np.asarray(horizon)
+                if phase is not None:
+                    out["phase"] = np.asarray(phase)
+                duals = self.solver.warm_state(mdl)
+                if duals is not None:
+                    for i, d in enumerate(duals):
+                        out[f"duals.{i}"] = d
         return out
 
     def restore(self, saved: dict[str, np.ndarray]) -> None:
         """Continue from a :meth:`checkpoint` (a resumed run)."""
         self._restore_plan(saved)
         if "horizon" in saved:
-            _, mdl = self._model_for(int(saved["horizon"]))
+            phase = int(saved["phase"]) if "phase" in saved else None
+            _, mdl = self._model_for(int(saved["horizon"]), phase)
             if "duals.0" in saved:
                 self.solver.set_warm_state(mdl, tuple(saved[f"duals.{i}"] for i in range(3)))
 
@@ -205,10 +221,11 @@ class NLEMPC(RecedingHorizonMPC):
         """Estimate the initial state, solve the window's NLP, apply its first control."""
         t0 = time.perf_counter()
         x0 = self.estimator.estimate(data)
-        st, mdl = self._model_for(data.horizon_steps)
+        st, mdl = self._model_for(data.horizon_steps, data.step_of_day)
         guess = self._guess(data.horizon_steps)
-        # multipliers shift along with the primal point only while the window keeps its
-        # length (a shrinking horizon builds a new model, whose solver starts cold)
+        # multipliers shift along with the primal point while the window keeps its length
+        # (a shrinking horizon builds a new model, whose solver starts cold); a multi-rate
+        # window's models start from one another's (IpoptSolver)
         self.solver.warm_duals = guess is not None
         start = mpc_model.start_values(st, data, x0, guess)
         result = self.solver.solve(mdl, mpc_model.data_values(st, data, x0), start)

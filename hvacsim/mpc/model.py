@@ -143,9 +143,11 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     add_battery(mdl, st)
     add_grid_comfort_and_objective(mdl, st, lambda k: mdl.hvac[k])
     mdl.time_first_index = set(TIME_FIRST_INDEX)
-    # the stages whose solution moves one stage on with the window (solver's warm start):
-    # the one-step stages at the window's start; all of them without stages
-    mdl.shifting_stages = None if grid is None else grid.fine_count
+    # where each stage starts, for the solver's shifted warm start; the models of one
+    # multi-rate window (its alignments) warm-start from one another
+    if grid is not None and st.stages is not None:
+        mdl.stage_boundaries = grid.boundaries
+        mdl.shift_group = (st.horizon_steps, st.stages.fine_steps, st.stages.coarse_steps)
     return mdl
 
 

@@ -356,6 +356,7 @@ class IpoptSolver:
         # options added to a solve with no multipliers to start from (a coarser first solve)
         self.cold_options = dict(cold_options or {})
         self.warm_duals = False  # set by a controller that shifts its last solution
+        self._last_session: NlpSession | None = None  # that of the last usable solve
         if name == "cyipopt":
             ensure_pynumero()
             try:  # fail here, not in the first solve
@@ -417,15 +418,30 @@ class IpoptSolver:
                 return self._solve_executable(mdl)
             if session is None:
                 session = NlpSession(mdl)
-            if not (self.warm_duals and session.duals is not None):
-                return session.solve({**self.options, **self.cold_options}, data, start)
+            # the multipliers to start from: the last usable solve's, of this model or of
+            # another one of the same window (a multi-rate window's other alignment)
+            source = session
+            last = self._last_session
+            group = getattr(mdl, "shift_group", None)
+            if (
+                last is not None
+                and group is not None
+                and getattr(last.mdl, "shift_group", None) == group
+            ):
+                source = last
+            if not (self.warm_duals and source.duals is not None):
+                result = session.solve({**self.options, **self.cold_options}, data, start)
+                self._solved(session, result)
+                return result
             warm_opts = {**self.options, **self.warm_options}
-            warm = session.solve(warm_opts, data, start, warm_duals=True)
+            warm = session.solve(warm_opts, data, start, warm_duals=True, warm_from=source)
             if warm.usable:
+                self._solved(session, warm)
                 return warm
             # the warm start failed: solve again from the same primal point, cold
             log.warning("warm-started solve ended %s; solving again cold", warm.status)
             cold = session.solve(self.options, data, start)
+            self._solved(session, cold)
             return replace(
                 cold,
                 message=f"{cold.message} (after a warm-started solve ended {warm.status})",
@@ -439,6 +455,15 @@ class IpoptSolver:
             return SolveResult(
                 "error", f"{type(exc).__name__}: {exc}", None, time.perf_counter() - t0
             )
+
+    def _solved(self, session: NlpSession, result: SolveResult) -> None:
+        """Remember the session of the last usable solve: the next one starts from it."""
+        if result.usable:
+            self._last_session = session
+
+    def last_solved_model(self) -> pyo.ConcreteModel | None:
+        """Return the model whose last usable solve the next warm start shifts (or None)."""
+        return None if self._last_session is None else self._last_session.mdl
 
     def warm_state(self, mdl: pyo.ConcreteModel) -> tuple[np.ndarray, ...] | None:
         """Return the multipliers that the next solve of ``mdl`` would warm-start from.
@@ -480,7 +505,9 @@ class IpoptSolver:
             )
         mult_g, z_l, z_u = (np.asarray(d, dtype=float) for d in duals)
         if self.name == "cyipopt" and self._reusable(mdl):
-            self._session(mdl).duals = (mult_g, z_l, z_u)
+            session = self._session(mdl)
+            session.duals = (mult_g, z_l, z_u)
+            self._last_session = session
 
     def _reusable(self, mdl: pyo.ConcreteModel) -> bool:
         return self.reuse_nlp and hasattr(mdl, "data_names")
@@ -553,12 +580,12 @@ class NlpSession:
         self.data_idx = np.asarray(self.nlp.get_primal_indices(self.data_vars), dtype=int)
         # Ipopt sees the decision variables only: the data are held inside the callbacks
         self.callbacks = _Callbacks(self.nlp, self.data_idx)
-        free = self.callbacks.free
+        # each variable's and constraint's place in time, for the shifted multipliers
         timed: set[str] = getattr(mdl, "time_first_index", set())
-        until: int | None = getattr(mdl, "shifting_stages", None)
-        shift = self.callbacks.reduced[_shift_map(self.variables, timed, until)[free]]
-        self.var_shift = np.where(shift >= 0, shift, np.arange(len(free)))
-        self.con_shift = _shift_map(self.nlp.get_pyomo_constraints(), timed, until)
+        bounds = getattr(mdl, "stage_boundaries", None)
+        self.var_times = _TimeIndex(self.variables, timed, bounds)
+        self.con_times = _TimeIndex(self.nlp.get_pyomo_constraints(), timed, bounds)
+        self._shift_maps: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._scatter_plans: dict[tuple[str, ...], tuple] = {}
         # one Ipopt problem per set of options, reused from solve to solve (its bounds,
@@ -571,6 +598,7 @@ class NlpSession:
         data: dict[str, np.ndarray] | None = None,
         start: dict[str, np.ndarray] | None = None,
         warm_duals: bool = False,
+        warm_from: NlpSession | None = None,
     ) -> SolveResult:
         """Solve the NLP once with cyipopt.
 
@@ -590,6 +618,10 @@ class NlpSession:
             Also start from the last usable solve's multipliers, shifted one step
             forward in time (needs ``mdl.time_first_index``), with Ipopt's
             warm_start_init_point.
+        warm_from : NlpSession or None
+            With ``warm_duals``: take the multipliers of that session's last usable solve
+            (another model of the same window, e.g. a multi-rate window whose stages lie
+            otherwise, :meth:`shift_from`); None: this session's own.
 
         Returns
         -------
@@ -620,15 +652,20 @@ class NlpSession:
         if not np.array_equal(held, self.ub[self.data_idx]):
             raise ValueError("a data variable is not held at one value by its bounds")
         self.callbacks.hold(held)
-        duals = self.duals if warm_duals else None
-        problem = self._problem(options, duals is not None)
+        source = None
+        if warm_duals:
+            source = self if warm_from is None else warm_from
+            if source.duals is None:
+                source = None
+        problem = self._problem(options, source is not None)
         kwargs = {}
-        if duals is not None:
-            mult_g, z_l, z_u = duals
+        if source is not None and source.duals is not None:
+            mult_g, z_l, z_u = source.duals
+            con_map, var_map = self.shift_from(source)
             kwargs = {
-                "lagrange": mult_g[self.con_shift],
-                "zl": z_l[self.var_shift],
-                "zu": z_u[self.var_shift],
+                "lagrange": np.where(con_map >= 0, mult_g[np.maximum(con_map, 0)], 0.0),
+                "zl": z_l[var_map],
+                "zu": z_u[var_map],
             }
         problem.iterations, problem.callback_time_s = 0, 0.0
         t_solve = time.perf_counter()
@@ -663,6 +700,31 @@ class NlpSession:
             values=values,
             objective=objective,
         )
+
+    def shift_from(self, source: NlpSession) -> tuple[np.ndarray, np.ndarray]:
+        """Map the multipliers of ``source``'s last solve one step forward onto this NLP.
+
+        For each of this NLP's constraints, the position of the constraint of ``source``
+        at the same place one plant step later (-1: none, its multiplier starts at 0);
+        for each free variable, the free variable of ``source`` whose bound multipliers
+        it starts from. A component indexed by time maps to the same component at the
+        stage of ``source`` that starts one step later, or holds that time (a stage of
+        several steps, :mod:`hvacsim.mpc.stages`), the last one beyond its window; any
+        other component maps to itself. ``source`` may be this session: the one-step
+        shift of the same window.
+        """
+        key = id(source)
+        maps = self._shift_maps.get(key)
+        if maps is None:
+            con_map = self.con_times.map_from(source.con_times)
+            var_full = self.var_times.map_from(source.var_times)[self.callbacks.free]
+            var_red = np.where(var_full >= 0, source.callbacks.reduced[np.maximum(var_full, 0)], -1)
+            own = np.arange(len(self.callbacks.free))
+            if source is not self and (var_red < 0).any():
+                raise ValueError("the NLPs' variables do not correspond: no shifted start")
+            maps = (con_map, np.where(var_red >= 0, var_red, own))
+            self._shift_maps[key] = maps
+        return maps
 
     def _problem(self, options: dict, warm: bool) -> _Problem:
         key = (tuple(sorted((k, str(v)) for k, v in options.items())), warm)
@@ -720,30 +782,56 @@ def _objective(mdl: pyo.ConcreteModel) -> float:
     return float(pyo.value(next(mdl.component_data_objects(pyo.Objective, active=True))))
 
 
-def _shift_map(components: list, timed: set[str], until: int | None = None) -> np.ndarray:
-    """For each position, the position of the same component one time step later.
+class _TimeIndex:
+    """Where each of an NLP's components lies in time, for shifting a solution forward.
 
-    Components whose name is in ``timed`` have the time step as the first element of
-    their index; the last step (and everything else) maps to itself. With ``until`` (a
-    multi-rate window's one-step stages, :mod:`hvacsim.mpc.stages`) only the steps
-    before it move on: a later stage, several steps long, overlaps mostly itself one
-    step later, and its state's nearest one is its own.
+    Components whose name is in ``timed`` have the stage (or state) as the first element
+    of their index; stage or state i starts ``boundaries[i]`` plant steps into the window
+    (i itself without boundaries: a window of one-step stages).
     """
-    where: dict[tuple, int] = {}
-    keys = []
-    for p, c in enumerate(components):
-        name = c.parent_component().local_name
-        idx = c.index()
-        idx = idx if isinstance(idx, tuple) else (idx,)
-        key = (name, *idx) if name in timed else None
-        keys.append(key)
-        if key is not None:
-            where[key] = p
-    out = np.arange(len(components))
-    for p, key in enumerate(keys):
-        if key is not None and (until is None or key[1] < until):
-            out[p] = where.get((key[0], key[1] + 1, *key[2:]), p)
-    return out
+
+    def __init__(self, components: list, timed: set[str], boundaries: np.ndarray | None) -> None:
+        self.keys: list[tuple] = []
+        self.where: dict[tuple, int] = {}
+        # per timed name: its first indices, sorted, and their plant steps
+        first: dict[str, set[int]] = {}
+        for p, c in enumerate(components):
+            name = c.parent_component().local_name
+            idx = c.index()
+            idx = idx if isinstance(idx, tuple) else (idx,)
+            key = (name, *idx)
+            self.keys.append(key)
+            self.where[key] = p
+            if name in timed:
+                first.setdefault(name, set()).add(int(idx[0]))
+        self.timed = set(first)
+        self.boundaries = None if boundaries is None else np.asarray(boundaries, dtype=int)
+        self.first = {name: np.array(sorted(ix), dtype=int) for name, ix in first.items()}
+
+    def step_of(self, index: int) -> int:
+        """Return the plant step at which stage (or state) ``index`` starts."""
+        return index if self.boundaries is None else int(self.boundaries[index])
+
+    def index_at(self, name: str, step: int) -> int:
+        """Return the index of ``name`` that starts at ``step``, or holds it (clamped)."""
+        ix = self.first[name]
+        steps = np.array([self.step_of(i) for i in ix])
+        at = int(np.searchsorted(steps, step, side="right")) - 1
+        return int(ix[min(max(at, 0), len(ix) - 1)])
+
+    def map_from(self, source: _TimeIndex) -> np.ndarray:
+        """For each component, the position in ``source`` of it one plant step later.
+
+        -1 where ``source`` has no such component.
+        """
+        out = np.full(len(self.keys), -1, dtype=int)
+        for p, key in enumerate(self.keys):
+            name = key[0]
+            if name in self.timed and name in source.timed:
+                later = source.index_at(name, self.step_of(key[1]) + 1)
+                key = (name, later, *key[2:])
+            out[p] = source.where.get(key, -1)
+        return out
 
 
 class _Callbacks:

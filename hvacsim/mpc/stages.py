@@ -1,9 +1,20 @@
 """A multi-rate prediction window: the first steps at the plant's step, the rest coarser.
 
 With ``controller.stages`` the NL-EMPC's window of W plant steps is cut into S < W
-*stages*: ``fine_steps`` stages of one step, then stages of ``coarse_steps`` (the last one
-shorter where W does not divide). The program then has S stages instead of W, and a
-solve costs about S/W of one over the whole window at the plant's step.
+*stages*: about ``fine_steps`` stages of one step, then stages of ``coarse_steps`` (the
+last one shorter where the window ends inside one). The program then has S stages instead
+of W, and a solve costs about S/W of one over the whole window at the plant's step.
+
+The coarse stages start where the day's step count divides by ``coarse_steps`` (on the
+hour, for hourly stages): the fine part runs from the window's start to the first such
+step at least ``fine_steps`` ahead. As the window moves on, a coarse stage stays where it
+is until the fine part reaches it, so the last plan's stages are this step's stages, whole:
+the warm start carries them over as they are, and a warm solve takes as few iterations as
+on the single-rate window. There are ``coarse_steps`` alignments, each a model of its own
+(built at its first use); each step's solve starts from the multipliers of the step
+before, on another alignment's model, mapped by time (:meth:`hvacsim.mpc.solver.NlpSession.
+shift_from`). Measured, 16 rooms, a reduced model, W = 96, stages of 2 h / 1 h, 12 steps:
+the warm solves take 3-4 iterations, 11-33 with stages that move with the window.
 
 Over a stage of n steps the controls are held: flows u, room input v, heat q_h and the
 battery's power. With v and q_h held the RC network's n steps are exact::
@@ -15,8 +26,8 @@ room input v = u (T_sa − y) and the powers are those of the stage's start temp
 mean outdoor temperature, prices, loads and PV are the stage's means (exact for the
 energy bought when the power is held), and the comfort band is checked at the stage's
 end, with the strictest limit of its steps, weighted by the number of steps that have it.
-The plan is brought back to the plant's steps (:func:`expanded_plan`): the controls held,
-the temperatures simulated step by step with the held v and q_h.
+The plan is brought back to the plant's steps (:func:`hvacsim.mpc.model.expanded_plan`):
+the controls held, the temperatures simulated step by step with the held v and q_h.
 """
 
 from __future__ import annotations
@@ -38,17 +49,25 @@ class Stages:
     Parameters
     ----------
     fine_steps
-        Stages of one plant step at the window's start, ≥ 0.
+        Stages of one plant step at the window's start at least, ≥ 0 (the scenario asks
+        for one or more).
     coarse_steps
         The length of each later stage in plant steps, ≥ 2 (the last may be shorter).
     prune_below
         The prediction model's pruning tolerance (``controller.prune_below``), applied to
         the matrices of a stage of several steps as to those of one.
+    phase
+        The window's first step modulo ``coarse_steps``, counted from the day's first
+        step: the coarse stages start where that count is a multiple of
+        ``coarse_steps`` (on the hour, for hourly stages), so that they stay where they
+        are as the window moves on (:meth:`at`). The fine part is then ``fine_steps`` to
+        ``fine_steps + coarse_steps − 1`` steps long.
     """
 
     fine_steps: int
     coarse_steps: int
     prune_below: float = 0.0
+    phase: int = 0
 
     def __post_init__(self) -> None:
         """Refuse stages that are not a multi-rate window."""
@@ -58,9 +77,18 @@ class Stages:
                 f"and {self.coarse_steps}"
             )
 
+    def at(self, step_of_day: int | None) -> Stages:
+        """Return these stages for a window that starts ``step_of_day`` steps into a day.
+
+        None (not known): phase 0.
+        """
+        phase = 0 if step_of_day is None else int(step_of_day) % self.coarse_steps
+        return self if phase == self.phase else replace(self, phase=phase)
+
     def grid(self, horizon_steps: int) -> StageGrid:
         """Return the stages of a window of ``horizon_steps`` plant steps."""
-        fine = min(self.fine_steps, horizon_steps)
+        fine = self.fine_steps + (-(self.phase + self.fine_steps)) % self.coarse_steps
+        fine = min(fine, horizon_steps)
         full, part = divmod(horizon_steps - fine, self.coarse_steps)
         lengths = (1,) * fine + (self.coarse_steps,) * full + ((part,) if part else ())
         return StageGrid(lengths)
@@ -94,7 +122,7 @@ class StageGrid:
 
     @property
     def fine_count(self) -> int:
-        """Stages of one step at the window's start (their states shift with the plan)."""
+        """Return the number of one-step stages at the window's start."""
         n = 0
         for length in self.lengths:
             if length != 1:

@@ -539,6 +539,9 @@
 - file: controller-stages-fine-not-whole-steps.yaml
   fragment: "controller.stages.fine (50min) is not a whole number of steps of time.step (15min)"
   key: 'controller.stages.fine'
+- file: controller-stages-no-fine-part.yaml
+  fragment: "controller.stages.fine (0h) is shorter than one step of time.step (15min)"
+  key: 'controller.stages.fine'
 - file: controller-stages-coarse-not-longer.yaml
   fragment: "controller.stages.coarse (15min) is not longer than time.step (15min)"
   key: 'controller.stages.coarse'

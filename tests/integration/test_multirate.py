@@ -105,3 +105,29 @@ def test_a_run_with_stages_writes_its_first_plan_at_the_plant_step(tmp_path):
     assert len(plan) == sc.horizon_steps + 1  # one row per plant step and the last state
     assert np.isfinite(plan["grid_power_kw"].iloc[:-1]).all()
     assert (plan["grid_power_kw"].iloc[:-1] >= 0).all()
+
+
+def test_a_resumed_run_with_stages_gives_the_uninterrupted_trace(tmp_path):
+    # the checkpoint carries the multipliers and which alignment's model they are of, so
+    # the resumed step starts from what the uninterrupted one started from, bit for bit
+    from hvacsim.io import results
+    from hvacsim.runner import resume_run
+
+    sc = load_scenario(
+        SCENARIOS / "paper-occupancy-2.yaml",
+        ["time.duration=6h", "time.start=2026-07-15 04:00", "controller.horizon=6h", STAGES],
+    )
+    ref = pd.read_csv(run_scenario(sc, tmp_path / "ref", plots=False).out_dir / "trace.csv")
+    out = tmp_path / "run"
+    run_scenario(sc, out, plots=False)
+    (out / results.KPIS).unlink()
+    loop = ClosedLoop(sc)
+    for _ in range(7):  # stopped after step 6; step 7's window is aligned otherwise
+        loop.advance()
+    assert len(loop.controller._models) > 1  # more than one alignment has been built
+    results.write_checkpoint(out, loop.checkpoint())
+    resume_run(out, plots=False)
+    trace = pd.read_csv(out / "trace.csv")
+    timing = ["solve_time_s", "solver_time_s", "ipopt_time_s"]
+    cols = [c for c in ref.columns if c not in timing]
+    pd.testing.assert_frame_equal(trace[cols], ref[cols], check_exact=True)

@@ -27,9 +27,31 @@ def test_a_window_of_96_steps_with_2_h_fine_and_1_h_stages_has_30_stages():
 
 
 def test_the_last_stage_is_shorter_where_the_window_does_not_divide():
-    assert Stages(2, 4).grid(11).lengths == (1, 1, 4, 4, 1)
-    assert Stages(0, 3).grid(7).lengths == (3, 3, 1)
+    assert Stages(4, 4).grid(11).lengths == (1, 1, 1, 1, 4, 3)
+    assert Stages(3, 3).grid(10).lengths == (1, 1, 1, 3, 3, 1)
     assert Stages(5, 4).grid(3).lengths == (1, 1, 1)  # a window shorter than the fine part
+
+
+@pytest.mark.parametrize(
+    ("step_of_day", "fine"),
+    [(0, 8), (1, 11), (2, 10), (3, 9), (4, 8), (37, 11), (None, 8)],
+)
+def test_the_coarse_stages_start_on_the_hour_as_the_window_moves(step_of_day, fine):
+    # 15-minute steps, 2 h fine, hourly stages: the fine part runs to the first full hour
+    # after 2 h, so every coarse stage starts where the day's step count divides by 4
+    stages = Stages(8, 4).at(step_of_day)
+    grid = stages.grid(96)
+    assert grid.fine_count == fine
+    start = 0 if step_of_day is None else step_of_day
+    assert all((start + b) % 4 == 0 for b in grid.boundaries[fine:-1])
+    assert grid.horizon_steps == 96
+
+
+def test_consecutive_windows_share_their_coarse_stages():
+    # the stage that starts at the day's step 20 is in both windows, whole
+    a, b = Stages(8, 4).at(5).grid(96), Stages(8, 4).at(6).grid(96)
+    assert 20 - 5 in set(a.boundaries) and 24 - 5 in set(a.boundaries)
+    assert 20 - 6 in set(b.boundaries) and 24 - 6 in set(b.boundaries)
 
 
 @pytest.mark.parametrize(("fine", "coarse"), [(-1, 4), (2, 1), (2, 0)])
@@ -76,7 +98,9 @@ def test_a_stage_model_is_n_plant_steps_with_the_inputs_held(steps):
         x = rc_network.step_state(net, x, v, d, q)
     sm = stage_model(net, steps)
     assert sm.dt_s == 900.0 * steps
-    np.testing.assert_allclose(sm.a @ x0 + sm.b @ v + sm.e @ d + sm.h @ q, x, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(
+        sm.a @ x0 + sm.b @ v + sm.e @ d + sm.h @ q, x, rtol=1e-12, atol=1e-12
+    )
 
 
 def test_the_forcing_of_a_stage_sums_its_own_steps_disturbances():

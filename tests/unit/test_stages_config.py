@@ -42,8 +42,6 @@ def refusal(path: Path, fine: str, coarse: str, *more: str) -> ScenarioError:
     ("fine", "coarse", "steps"),
     [
         ("2h", "1h", (8, 4)),  # 120/15, 60/15
-        ("0h", "1h", (0, 4)),  # no fine part: every stage an hour
-        ("0min", "90min", (0, 6)),
         ("1h30min", "2h", (6, 8)),
         ("23h45min", "30min", (95, 2)),  # the longest fine part, the shortest coarse stage
         ("2h", "24h", (8, 96)),  # a stage longer than the rest of the window: one, shorter
@@ -106,6 +104,8 @@ def test_other_controller_kinds_refuse_stages(kind):
         ("1h", "10min", "controller.stages.coarse", "(10min) is not longer than time.step"),
         ("1h", "0h", "controller.stages.coarse", "expected a positive duration"),
         ("-1h", "1h", "controller.stages.fine", "expected a duration with a unit"),
+        ("0h", "1h", "controller.stages.fine", "(0h) is shorter than one step"),
+        ("0min", "90min", "controller.stages.fine", "expected at least one step"),
         ('"2"', "1h", "controller.stages.fine", "expected a duration with a unit"),
         ("2", "1h", "controller.stages.fine", "Input should be a valid string"),
         ("3h", "1h", "controller.stages.fine", "is not shorter than the window"),
