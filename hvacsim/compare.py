@@ -67,11 +67,14 @@ class Variant:
         """Return the ``--set`` assignments that turn the scenario into this variant.
 
         A controller that predicts nothing (the thermostat) is compared without the
-        scenario's prediction model and its reduction, which only an MPC has.
+        scenario's prediction model and its reduction, which only an MPC has; every kind
+        but the NL-EMPC without its multi-rate window (``controller.stages``).
         """
         out = [f"controller.kind={self.kind}"]
         if self.kind not in PREDICTIVE_KINDS:
             out += ["controller.model=null", "controller.reduction=null"]
+        if self.kind != "nl-empc":
+            out.append("controller.stages=null")
         if self.forecast is not None:
             out.append(f"controller.forecast={self.forecast}")
         return out

@@ -183,6 +183,23 @@ def test_compare_with_a_prediction_model_runs_the_thermostat_without_it(scenario
     assert resolved["thermostat"]["building"] == resolved["nl-empc"]["building"]
 
 
+def test_compare_with_stages_runs_the_other_kinds_without_them(scenarios_dir, tmp_path):
+    # controller.stages is the NL-EMPC's alone: the linear MPC and the thermostat, which
+    # refuse it, run the same building on every step
+    r = invoke("compare", scenarios_dir / "smoke.yaml", "--controllers",
+               "nl-empc,linear-mpc,thermostat", "--out", tmp_path / "c", "-q", "--no-plots",
+               "--set", "time.duration=30min", "--set", "controller.horizon=2h",
+               "--set", "controller.stages={fine: 30min, coarse: 1h}")  # fmt: skip
+    assert r.exit_code == 0, r.output
+    resolved = {
+        kind: yaml.safe_load((tmp_path / "c" / kind / "scenario.resolved.yaml").read_text())
+        for kind in ("nl-empc", "linear-mpc", "thermostat")
+    }
+    assert resolved["nl-empc"]["controller"]["stages"] == {"fine": "30min", "coarse": "1h"}
+    assert resolved["linear-mpc"]["controller"]["stages"] is None
+    assert resolved["thermostat"]["controller"]["stages"] is None
+
+
 @pytest.mark.parametrize(
     ("controllers", "fragment"),
     [
