@@ -62,6 +62,11 @@ def export_problem(scenario: Scenario, step: int = 0) -> dict[str, Any]:
         "dt_s": th.dt_s,
         "prune_below": scenario.controller.prune_below,
         "horizon_steps": data.horizon_steps,
+        # controller.stages: the plant steps of each stage of this step's window (the
+        # multi-rate window, hvacsim/mpc/stages.py); null: every stage one step
+        "stage_lengths": None
+        if st.stages is None
+        else list(st.stages.at(data.step_of_day).grid(data.horizon_steps).lengths),
         "node_names": list(th.node_names),
         "zone_names": list(th.zone_names),
         "A": th.a.tolist(),

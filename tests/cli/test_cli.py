@@ -138,6 +138,20 @@ def test_export_later_step(scenarios_dir, smoke_run, tmp_path):
     assert r.exit_code == 2 and "--step" in r.output
 
 
+def test_export_gives_the_stages_of_the_step_s_window(scenarios_dir, tmp_path):
+    # smoke.yaml starts at 15:00 with a 3-hour window of 15-minute steps; step 1 (15:15)
+    # with 1 h fine and hourly stages: fine to 17:00 (7 steps), then 17:00-18:00 (4) and
+    # the window's last step, 18:00-18:15 (1)
+    out = tmp_path / "p.json"
+    stages = ("--set", "controller.stages={fine: 1h, coarse: 1h}")
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", out, "--step", 1, *stages)
+    assert r.exit_code == 0, r.output
+    assert json.loads(out.read_text())["stage_lengths"] == [1] * 7 + [4, 1]
+    r = invoke("export", scenarios_dir / "smoke.yaml", "-o", tmp_path / "single.json")
+    assert r.exit_code == 0, r.output
+    assert json.loads((tmp_path / "single.json").read_text())["stage_lengths"] is None
+
+
 def test_export_carries_the_demand_charge(scenarios_dir, tmp_path):
     """At step 6 of the smoke run with a demand charge, the exported peak so far is the
     highest grid power the run metered in steps 0-5, and every step of the window that
