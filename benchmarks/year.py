@@ -11,12 +11,14 @@ own; ``iterations``), the solver failures and the year's bill. The target is a y
 under 30 minutes on the 2-core machine.
 
 ``--duration D`` runs the first D of the year only (``--set time.duration=D``; the result
-says so and the target is not judged). ``--from-run DIR --time-log FILE`` records a run
-made earlier with that command (its kpis.json and the ``/usr/bin/time -v`` output it
-wrote) instead of running one. ``--chain`` also runs the former part 4, the paper's summer
-day chained 365 times through ``hvacsim sweep --workers 2`` (each day starts from the
-previous day's final state): it measures the sweep's cost per case against one run's cost
-per day, which is all it still says, since a chain is no longer how a year is run.
+says so and the target is not judged); ``--set KEY=VALUE`` (repeatable) passes a scenario
+override on, e.g. ``--set 'controller.stages={fine: 4h, coarse: 1h}'``. ``--from-run DIR
+--time-log FILE`` records a run made earlier with that command (its kpis.json and the
+``/usr/bin/time -v`` output it wrote) instead of running one. ``--chain`` also runs the
+former part 4, the paper's summer day chained 365 times through ``hvacsim sweep --workers
+2`` (each day starts from the previous day's final state): it measures the sweep's cost per
+case against one run's cost per day, which is all it still says, since a chain is no longer
+how a year is run.
 """
 
 from __future__ import annotations
@@ -121,12 +123,17 @@ def run_summary(run_dir: Path) -> dict[str, Any]:
 
 
 def run_year(
-    scenario: Path, out: Path, duration: str | None
+    scenario: Path, out: Path, duration: str | None, sets: list[str] | None = None
 ) -> tuple[list[str], int, dict[str, float], str]:
-    """Run the year under ``/usr/bin/time -v``; return the command, status, times, stderr."""
+    """Run the year under ``/usr/bin/time -v``; return the command, status, times, stderr.
+
+    ``sets``: ``KEY=VALUE`` overrides passed on as ``--set``.
+    """
     cmd = [*hvacsim_cmd(), "run", str(scenario), "--out", str(out), "--force", "-q"]
     if duration is not None:
         cmd += ["--set", f"time.duration={duration}"]
+    for assignment in sets or []:
+        cmd += ["--set", assignment]
     timed = [str(GNU_TIME), "-v", *cmd] if GNU_TIME.exists() else cmd
     t0 = time.perf_counter()
     run = subprocess.run(timed, capture_output=True, text=True)
@@ -231,6 +238,14 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--scenario", type=Path, default=YEAR)
     ap.add_argument("--duration", default=None, help="run only this much, e.g. 7d")
+    ap.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a scenario override passed on to hvacsim run (repeatable)",
+    )
     ap.add_argument("--from-run", type=Path, default=None, help="record this earlier run")
     ap.add_argument("--time-log", type=Path, default=None, help="its /usr/bin/time -v output")
     ap.add_argument("--chain", action="store_true", help="also the chained paper day")
@@ -263,7 +278,7 @@ def main(argv: list[str] | None = None) -> int:
         work.mkdir(parents=True)
         run_dir = work / "run"
         print(f"bench-year: {args.scenario} as one run ({args.duration or 'its duration'})")
-        cmd, status, measured, stderr = run_year(args.scenario, run_dir, args.duration)
+        cmd, status, measured, stderr = run_year(args.scenario, run_dir, args.duration, args.sets)
     if status != 0 or not (run_dir / "kpis.json").exists():
         print(f"bench-year: the run failed (exit {status}):\n{stderr[-2000:]}")
         return 1
@@ -276,6 +291,7 @@ def main(argv: list[str] | None = None) -> int:
             args.scenario.relative_to(ROOT) if args.scenario.is_relative_to(ROOT) else args.scenario
         ),
         "duration": args.duration or "1y",
+        "sets": args.sets,
         "command": cmd,
         "returncode": status,
         **measured,
