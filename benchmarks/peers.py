@@ -34,6 +34,22 @@ applied control at the end of the step.
   shifted by one step, primal and multipliers, with hvacsim's WARM_OPTIONS and
   ``warm_start_init_point``; ``warm="primal"`` starts from the shifted primal point
   with Ipopt's default options.
+
+  With a multi-rate window (``st.stages``, :mod:`hvacsim.mpc.stages`) it solves
+  hvacsim's staged problem instead: one nlpsol per alignment of the stages (built at its
+  first use, as hvacsim builds one model per alignment), a block per stage of n steps
+  with that stage's exact matrices (:func:`hvacsim.mpc.stages.stage_model`), its forcing
+  and mean data as parameters (the arrays of
+  :func:`hvacsim.mpc.model.staged_data_values`), the energy bought over n τ and the SOC
+  over n steps as :meth:`hvacsim.components.battery.Battery.add_to_model` writes it.
+  Each solve starts from hvacsim's starting point (:func:`hvacsim.mpc.model.
+  start_values`: the last plan shifted one step, as stage means) and, with ``warm=
+  "duals"``, from the last solve's multipliers mapped by time onto the new alignment's
+  stages (hvacsim's rule, :meth:`hvacsim.mpc.solver.NlpSession.shift_from`); the plan
+  comes back to the plant's steps through :func:`hvacsim.mpc.model.expanded_plan`. Heat
+  pumps, a chiller COP model, a demand charge, a move penalty and a battery terminal rule
+  that adds to the model are refused there (the single-rate formulation does not write
+  them either, nor refuses them).
 - :class:`DoMPCEMPC`: do-mpc's discrete-time model (states: node temperatures and SOC;
   inputs: flows, battery power, curtailment) with time-varying parameters for the
   forecast, prices and bands; the HVAC power limits, P_T ≥ 0, P_curt ≤ P_pv and the two
@@ -57,13 +73,15 @@ from __future__ import annotations
 
 import time
 import warnings
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
 
 from hvacsim.estimators import Estimator, FullStateEstimator
-from hvacsim.mpc.model import hvac_powers
+from hvacsim.mpc.model import expanded_plan, hvac_powers, staged_data_values, start_values
 from hvacsim.mpc.solver import WARM_OPTIONS
+from hvacsim.mpc.stages import StageGrid, stage_model
 from hvacsim.system import Control, Decision, Plan, StepData, Structure
 
 try:  # do-mpc calls numpy functions on casadi values; keep casadi's legacy result types quietly
@@ -199,6 +217,32 @@ class CasadiEMPC(_NoResume):
         # per-step parameters: d (3), price, pload, pv, tmin, tmax, wmin, wmax (m each)
         npk = 6 + 4 * m
         self.npk = npk
+        ahu = st.air_handler
+        # bounds per block
+        lbx = np.full(nb, -np.inf)
+        ubx = np.full(nb, np.inf)
+        if bat is not None:
+            lbx[self.sl_soc], ubx[self.sl_soc] = bat.soc_min, bat.soc_max
+            if bat.model == "paper":
+                lbx[self.sl_b], ubx[self.sl_b] = -bat.discharge_max_kw, bat.charge_max_kw
+            else:
+                lbx[self.sl_b] = 0.0
+                ubx[self.sl_b] = [bat.charge_max_kw, bat.discharge_max_kw]
+        lbx[self.sl_u], ubx[self.sl_u] = ahu.flow_min_kg_s, ahu.flow_max_kg_s
+        lbx[self.i_curt] = 0.0
+        lbx[self.sl_s] = 0.0
+        self.lbx_blk, self.ubx_blk = lbx, ubx
+        self.last: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self.previous: Plan | None = None
+        self.expand = expand
+        self.base_options = dict(BASE_OPTIONS if options is None else options)
+        self.cold_options = dict(cold_options or {})
+        if st.stages is not None:  # a multi-rate window: one NLP per alignment, built at use
+            _refuse_unmodelled(st)
+            self._phases: dict[int, _Phase] = {}
+            self._last_staged: tuple[np.ndarray, np.ndarray, np.ndarray, int] | None = None
+            self._maps: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+            return
         w = ca.SX.sym("w", nb * W)
         p = ca.SX.sym("p", n + 1 + npk * W)
         dt_h = st.dt_h
@@ -259,22 +303,6 @@ class CasadiEMPC(_NoResume):
             wopts = {**opts, "ipopt": {**opts["ipopt"], **WARM_OPTIONS}}
             wopts["ipopt"]["warm_start_init_point"] = "yes"
             self.solver_warm = ca.nlpsol("empc_warm", "ipopt", nlp, wopts)
-        # bounds per block
-        lbx = np.full(nb, -np.inf)
-        ubx = np.full(nb, np.inf)
-        if bat is not None:
-            lbx[self.sl_soc], ubx[self.sl_soc] = bat.soc_min, bat.soc_max
-            if bat.model == "paper":
-                lbx[self.sl_b], ubx[self.sl_b] = -bat.discharge_max_kw, bat.charge_max_kw
-            else:
-                lbx[self.sl_b] = 0.0
-                ubx[self.sl_b] = [bat.charge_max_kw, bat.discharge_max_kw]
-        lbx[self.sl_u], ubx[self.sl_u] = ahu.flow_min_kg_s, ahu.flow_max_kg_s
-        lbx[self.i_curt] = 0.0
-        lbx[self.sl_s] = 0.0
-        self.lbx_blk, self.ubx_blk = lbx, ubx
-        self.last: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
-        self.previous: Plan | None = None
 
     def _params(self, data: StepData, temps0: np.ndarray) -> np.ndarray:
         """The parameter vector p: x_0, SOC_0 and each step's data."""
@@ -310,6 +338,8 @@ class CasadiEMPC(_NoResume):
     def step(self, data: StepData) -> Decision:
         """Estimate x_0, solve the window's NLP (warm after the first step), apply its
         first control."""
+        if self.st.stages is not None:
+            return self._step_staged(data)
         t0 = time.perf_counter()
         st, W, nb = self.st, self.W, self.nb
         temps0 = self.estimator.estimate(data)  # x_0, the node temperatures
@@ -386,6 +416,320 @@ class CasadiEMPC(_NoResume):
             slack_k=np.vstack([np.zeros((1, m)), blk[:, self.sl_s]]),
             objective=objective,
         )
+
+    # -------------------------------------------------------- multi-rate window
+    def _phase(self, data: StepData) -> _Phase:
+        """The NLP of the alignment of a window that starts at ``data.step_of_day``."""
+        stages = self.st.stages
+        assert stages is not None
+        st = replace(self.st, stages=stages.at(data.step_of_day))
+        key = st.stages.phase if st.stages is not None else 0
+        ph = self._phases.get(key)
+        if ph is None:
+            ph = self._phases[key] = self._build_phase(st, key)
+        return ph
+
+    def _build_phase(self, st: Structure, key: int) -> _Phase:
+        """Build the NLP over the stages of one alignment (hvacsim.mpc.model.build_model's).
+
+        Per stage k of n steps: x_{k+1} = Aⁿ x_k + (Σ_{j<n} Aʲ B) v_k + w_k with the room
+        input v_k = u_k (T_sa − y_k) at the stage's start temperature and mean outdoor
+        temperature and w_k the exact forcing (a parameter); the powers at the same
+        point; SOC_{k+1} = (1 − ν)ⁿ SOC_k + Σ_{j<n} (1 − ν)ʲ stored τ / Q; the energy
+        bought over n τ; the comfort weights count the stage's steps with a limit.
+        """
+        grid = st.stage_grid
+        assert grid is not None and st.stages is not None
+        th, bat = st.thermal, st.battery
+        n, m, nb, S = self.n, self.m, self.nb, grid.count
+        ahu = st.air_handler.smoothed()
+        room = [int(i) for i in th.zone_index]
+        models = {
+            length: stage_model(th, length, st.stages.prune_below)
+            for length in sorted(set(grid.lengths))
+        }
+        npk = _staged_npk(n, m)
+        w = ca.SX.sym("w", nb * S)
+        p = ca.SX.sym("p", n + 1 + npk * S)
+        dt_h, penalty = st.dt_h, st.comfort_penalty_per_kh
+        keep = 0.0 if bat is None else 1.0 - bat.decay_per_step
+        x_prev, soc_prev = p[0:n], p[n]
+        obj, g, lbg, ubg = 0, [], [], []
+        for k, length in enumerate(grid.lengths):
+            blk = w[k * nb : (k + 1) * nb]
+            pk = p[n + 1 + k * npk : n + 1 + (k + 1) * npk]
+            t_out, forcing = pk[0], pk[1 : 1 + n]
+            price, pload, pv = pk[1 + n], pk[2 + n], pk[3 + n]
+            o = 4 + n
+            tmin, tmax = pk[o : o + m], pk[o + m : o + 2 * m]
+            wmin, wmax = pk[o + 2 * m : o + 3 * m], pk[o + 3 * m : o + 4 * m]
+            x_next, u = blk[self.sl_x], blk[self.sl_u]
+            flows = [u[z] for z in range(m)]
+            rooms = [x_prev[i] for i in room]
+            v = ca.vertcat(*ahu.room_input(flows, rooms, t_out))
+            sm = models[length]
+            pred = ca.mtimes(ca.DM(sm.a), x_prev) + ca.mtimes(ca.DM(sm.b), v) + forcing
+            p_hvac = ahu.chiller_power_kw(flows, rooms, t_out) + ahu.fan_power_kw(flows)
+            g.append(x_next - pred)
+            lbg += [0.0] * n
+            ubg += [0.0] * n
+            pbat = 0
+            if bat is not None:
+                soc_next = blk[n]
+                power = [blk[i] for i in range(self.sl_b.start, self.sl_b.stop)]
+                if bat.model == "paper":
+                    pbat, stored = power[0], bat.stored_kw(power[0])
+                else:
+                    pbat, stored = power[0] - power[1], bat.stored_kw(power[0], power[1])
+                gain = sum(keep**j for j in range(length)) * dt_h / bat.capacity_kwh
+                g.append(soc_next - (keep**length * soc_prev + stored * gain))
+                lbg.append(0.0)
+                ubg.append(0.0)
+                soc_prev = soc_next
+            g.append(p_hvac)
+            lbg.append(0.0)
+            ubg.append(float(ahu.power_max_kw))
+            p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
+            g.append(p_grid)
+            lbg.append(0.0)
+            ubg.append(np.inf)
+            s = blk[self.sl_s]
+            y = ca.vertcat(*[x_next[room[z]] for z in range(m)])
+            g.append(s - wmin * (tmin - y))
+            g.append(s - wmax * (y - tmax))
+            lbg += [0.0] * (2 * m)
+            ubg += [np.inf] * (2 * m)
+            obj += price * p_grid * length * dt_h + penalty * dt_h * ca.sum1(s)
+            x_prev = x_next
+        opts = {
+            "print_time": False,
+            "record_time": True,
+            "expand": self.expand,
+            "ipopt": {"print_level": 0, "sb": "yes", **self.base_options},
+        }
+        nlp = {"x": w, "p": p, "f": obj, "g": ca.vertcat(*g)}
+        copts = {**opts, "ipopt": {**opts["ipopt"], **self.cold_options}}
+        solver = ca.nlpsol(f"empc_phase{key}", "ipopt", nlp, copts)
+        solver_warm = None
+        if self.warm == "duals":
+            wopts = {**opts, "ipopt": {**opts["ipopt"], **WARM_OPTIONS}}
+            wopts["ipopt"]["warm_start_init_point"] = "yes"
+            solver_warm = ca.nlpsol(f"empc_phase{key}_warm", "ipopt", nlp, wopts)
+        return _Phase(st, grid, solver, solver_warm, np.array(lbg), np.array(ubg), len(lbg) // S)
+
+    def _time_maps(self, new: _Phase, old_key: int) -> tuple[np.ndarray, np.ndarray]:
+        """Where in the last solution (of alignment ``old_key``) each new multiplier starts.
+
+        hvacsim's rule (:meth:`hvacsim.mpc.solver.NlpSession.shift_from`): a component of
+        stage (or state) i takes the value of the old window's stage (state) that starts
+        one plant step later than i's start, or holds that time, clamped to the old
+        window's range. Each block k holds stage k (u, battery power, curtailment; the
+        dynamics, HVAC, grid rows) and state k + 1 (x, SOC, slack; the comfort rows).
+        Returns the maps of lam_x and of lam_g.
+        """
+        key = (old_key, new.st.stages.phase if new.st.stages is not None else 0)
+        maps = self._maps.get(key)
+        if maps is None:
+            old = self._phases[old_key]
+            stage_src, state_src = _shifted_blocks(new.grid, old.grid)
+            nsoc = self.sl_soc.stop - self.sl_soc.start
+            var_state = np.zeros(self.nb, dtype=bool)
+            var_state[self.sl_x] = var_state[self.sl_soc] = var_state[self.sl_s] = True
+            con_state = np.zeros(new.ng_k, dtype=bool)
+            con_state[self.n + nsoc + 2 :] = True  # the comfort rows, after dynamics, HVAC, grid
+            maps = (
+                _element_map(stage_src, state_src, var_state),
+                _element_map(stage_src, state_src, con_state),
+            )
+            self._maps[key] = maps
+        return maps
+
+    def _staged_params(self, values: dict[str, np.ndarray], temps0: np.ndarray, soc0: float):
+        """The parameter vector p of a staged NLP from hvacsim's staged data values."""
+        per = np.column_stack(
+            [
+                values["d"][:, 0],
+                values["w"],
+                values["price"],
+                values["pload"],
+                values["pv"],
+                values["tmin"],
+                values["tmax"],
+                values["wmin"],
+                values["wmax"],
+            ]
+        )
+        return np.concatenate([temps0, [soc0], per.ravel()])
+
+    def _staged_start(self, start: dict[str, np.ndarray], S: int) -> np.ndarray:
+        """hvacsim's starting point (hvacsim.mpc.model.start_values) as the NLP's blocks."""
+        blk = np.zeros((S, self.nb))
+        blk[:, self.sl_x] = start["x"][1:]
+        blk[:, self.sl_u] = start["u"]
+        blk[:, self.i_curt] = start["pcurt"]
+        blk[:, self.sl_s] = start["s"]
+        bat = self.st.battery
+        if bat is not None:
+            blk[:, self.sl_soc] = np.asarray(start["soc"])[1:, None]
+            blk[:, self.sl_b] = np.column_stack([start[v] for v in bat.POWER_VARIABLES])
+        return blk.ravel()
+
+    def _step_staged(self, data: StepData) -> Decision:
+        """One step on a multi-rate window: hvacsim's problem over the alignment's stages."""
+        t0 = time.perf_counter()
+        st, nb = self.st, self.nb
+        temps0 = self.estimator.estimate(data)
+        ph = self._phase(data)
+        grid, S = ph.grid, ph.grid.count
+        values = staged_data_values(ph.st, grid, data, temps0)
+        soc0 = _measured_soc(st, data)
+        p = self._staged_params(values, temps0, soc0)
+        lbx = np.tile(self.lbx_blk, S)
+        ubx = np.tile(self.ubx_blk, S)
+        ubx[self.i_curt :: nb] = values["pv"]
+        kwargs = {"p": p, "lbx": lbx, "ubx": ubx, "lbg": ph.lbg, "ubg": ph.ubg}
+        warm = self.warm != "none" and self.previous is not None
+        guess = self.previous.shifted(1).trimmed(self.W) if warm and self.previous else None
+        start = start_values(ph.st, data, temps0, guess)
+        kwargs["x0"] = np.clip(self._staged_start(start, S), lbx, ubx)
+        solver = ph.solver
+        if warm and self.warm == "duals" and self._last_staged is not None:
+            _, lam_x, lam_g, old_key = self._last_staged
+            var_map, con_map = self._time_maps(ph, old_key)
+            solver = ph.solver_warm
+            kwargs["lam_x0"] = lam_x[var_map]
+            kwargs["lam_g0"] = lam_g[con_map]
+        t_solve = time.perf_counter()
+        r = solver(**kwargs)
+        solver_wall = time.perf_counter() - t_solve
+        stats = solver.stats()
+        _, ipopt_own = _ipopt_own_time(stats)
+        ok = bool(stats.get("success"))
+        status = "optimal" if ok else str(stats.get("return_status"))
+        if ok:
+            x = np.asarray(r["x"]).ravel()
+            phase = ph.st.stages.phase if ph.st.stages is not None else 0
+            self._last_staged = (
+                x,
+                np.asarray(r["lam_x"]).ravel(),
+                np.asarray(r["lam_g"]).ravel(),
+                phase,
+            )
+            plan = self._staged_plan(ph, values, data, temps0, x, float(r["f"]))
+            self.previous = plan
+            control = plan.first_control()
+            objective = plan.objective
+        else:
+            plan, control = _fallback(st, self.previous)
+            self.previous, objective = plan, float("nan")
+            status = f"fallback-shifted-plan: {status}"
+        self.estimator.applied(control, data)
+        return Decision(
+            control=control,
+            plan=plan if ok else None,
+            status=status,
+            iterations=int(stats.get("iter_count", 0)),
+            objective=objective,
+            solve_time_s=time.perf_counter() - t0,
+            solver_time_s=solver_wall,
+            ipopt_time_s=ipopt_own,
+        )
+
+    def _staged_plan(
+        self,
+        ph: _Phase,
+        values: dict[str, np.ndarray],
+        data: StepData,
+        temps0: np.ndarray,
+        x: np.ndarray,
+        objective: float,
+    ) -> Plan:
+        """The plan over the plant's steps of a staged solution (hvacsim's expanded_plan)."""
+        st, grid, m = ph.st, ph.grid, self.m
+        S = grid.count
+        blk = x.reshape(S, self.nb)
+        temps = np.vstack([temps0, blk[:, self.sl_x]])
+        flows = blk[:, self.sl_u]
+        if st.battery is None:
+            soc, pb = np.full(S + 1, np.nan), np.zeros(S)
+        else:
+            soc = np.concatenate([[_measured_soc(st, data)], blk[:, self.sl_soc].ravel()])
+            b = blk[:, self.sl_b]
+            pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
+        d = np.asarray(values["d"], dtype=float)  # the stages' mean disturbances
+        fan, chiller, p_hvac = _powers(st, temps, flows, d)
+        curt = blk[:, self.i_curt]
+        coarse = Plan(
+            temps_c=temps,
+            soc=soc,
+            flow_kg_s=flows.copy(),
+            battery_power_kw=pb,
+            fan_power_kw=fan,
+            chiller_power_kw=chiller,
+            hvac_power_kw=p_hvac,
+            grid_power_kw=p_hvac + values["pload"] + pb - values["pv"] + curt,
+            pv_curtailed_kw=curt.copy(),
+            slack_k=np.vstack([np.zeros((1, m)), blk[:, self.sl_s]]),
+            objective=objective,
+        )
+        rooms = temps[:S, st.thermal.zone_index]
+        v = np.asarray(st.air_handler.smoothed().room_input(flows, rooms, d[:, 0]), dtype=float)
+        return expanded_plan(st, grid, coarse, {"v": v}, data)
+
+
+@dataclass(frozen=True)
+class _Phase:
+    """One alignment's NLP of a multi-rate window: its structure, stages and solvers."""
+
+    st: Structure
+    grid: StageGrid
+    solver: ca.Function
+    solver_warm: ca.Function | None
+    lbg: np.ndarray
+    ubg: np.ndarray
+    ng_k: int  # constraints per stage block
+
+
+def _staged_npk(n: int, m: int) -> int:
+    """Parameters per stage: T_out, the forcing (n), price, load, PV, the band (4 m)."""
+    return 1 + n + 3 + 4 * m
+
+
+def _refuse_unmodelled(st: Structure) -> None:
+    """Refuse what the staged CasADi formulation does not write (hvacsim's model would)."""
+    missing = []
+    if st.heat_pumps is not None:
+        missing.append("heat pumps")
+    if st.chiller_cop is not None:
+        missing.append("a chiller COP model")
+    if st.demand_charge_per_kw > 0:
+        missing.append("a demand charge")
+    if st.move_penalty_per_kg2_s2 > 0:
+        missing.append("a move penalty")
+    if st.battery is not None and st.battery.terminal_in_model():
+        missing.append("the battery's terminal rule")
+    if missing:
+        raise ValueError(f"the CasADi peer's multi-rate window has no {', '.join(missing)}")
+
+
+def _shifted_blocks(new: StageGrid, old: StageGrid) -> tuple[np.ndarray, np.ndarray]:
+    """For each new block k: the old block of stage k's time and that of state k+1's.
+
+    The time is one plant step after the new stage's (state's) start; the old stage
+    (state) is the one that starts there or holds it, clamped to the old window.
+    """
+    stage = np.searchsorted(old.starts, new.starts + 1, side="right") - 1
+    stage = np.clip(stage, 0, old.count - 1)
+    state = np.searchsorted(old.boundaries, new.boundaries[1:] + 1, side="right") - 1
+    state = np.clip(state, 1, old.count)  # states 1…S are the blocks 0…S−1
+    return stage, state - 1
+
+
+def _element_map(stage_src: np.ndarray, state_src: np.ndarray, is_state: np.ndarray):
+    """Flat source positions of each element of each block (``is_state``: per element)."""
+    width = len(is_state)
+    src = np.where(is_state[None, :], state_src[:, None], stage_src[:, None])
+    return (src * width + np.arange(width)[None, :]).ravel()
 
 
 # ------------------------------------------------------------------------- do-mpc
