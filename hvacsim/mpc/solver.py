@@ -793,7 +793,6 @@ class _TimeIndex:
     def __init__(self, components: list, timed: set[str], boundaries: np.ndarray | None) -> None:
         self.keys: list[tuple] = []
         self.where: dict[tuple, int] = {}
-        # per timed name: its first indices, sorted, and their plant steps
         first: dict[str, set[int]] = {}
         for p, c in enumerate(components):
             name = c.parent_component().local_name
@@ -806,30 +805,40 @@ class _TimeIndex:
                 first.setdefault(name, set()).add(int(idx[0]))
         self.timed = set(first)
         self.boundaries = None if boundaries is None else np.asarray(boundaries, dtype=int)
+        # per timed name: its first indices, sorted, and the plant step each starts at
         self.first = {name: np.array(sorted(ix), dtype=int) for name, ix in first.items()}
+        self.steps = {name: self.step_of(ix) for name, ix in self.first.items()}
 
-    def step_of(self, index: int) -> int:
-        """Return the plant step at which stage (or state) ``index`` starts."""
-        return index if self.boundaries is None else int(self.boundaries[index])
+    def step_of(self, index: np.ndarray) -> np.ndarray:
+        """Return the plant steps at which stages (or states) ``index`` start."""
+        index = np.asarray(index, dtype=int)
+        return index if self.boundaries is None else self.boundaries[index]
 
-    def index_at(self, name: str, step: int) -> int:
-        """Return the index of ``name`` that starts at ``step``, or holds it (clamped)."""
-        ix = self.first[name]
-        steps = np.array([self.step_of(i) for i in ix])
-        at = int(np.searchsorted(steps, step, side="right")) - 1
-        return int(ix[min(max(at, 0), len(ix) - 1)])
+    def index_at(self, name: str, steps: np.ndarray) -> np.ndarray:
+        """Return the indices of ``name`` that start at ``steps``, or hold them (clamped)."""
+        at = np.searchsorted(self.steps[name], steps, side="right") - 1
+        return self.first[name][np.clip(at, 0, len(self.first[name]) - 1)]
 
     def map_from(self, source: _TimeIndex) -> np.ndarray:
         """For each component, the position in ``source`` of it one plant step later.
 
         -1 where ``source`` has no such component.
         """
+        later: dict[tuple[str, int], int] = {}
+        for name in self.timed & source.timed:
+            ix = self.first[name]
+            later.update(
+                zip(
+                    ((name, int(i)) for i in ix),
+                    map(int, source.index_at(name, self.step_of(ix) + 1)),
+                    strict=True,
+                )
+            )
         out = np.full(len(self.keys), -1, dtype=int)
         for p, key in enumerate(self.keys):
-            name = key[0]
-            if name in self.timed and name in source.timed:
-                later = source.index_at(name, self.step_of(key[1]) + 1)
-                key = (name, later, *key[2:])
+            shifted = later.get(key[:2]) if len(key) > 1 else None
+            if shifted is not None:
+                key = (key[0], shifted, *key[2:])
             out[p] = source.where.get(key, -1)
         return out
 
