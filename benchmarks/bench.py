@@ -837,7 +837,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--horizons", type=int, nargs="+", default=list(HORIZONS))
     ap.add_argument("--zones", type=int, nargs="+", default=list(ZONES))
     ap.add_argument(
-        "--configs", nargs="+", default=["full", "reduced"], choices=["full", "reduced"]
+        "--configs",
+        nargs="+",
+        default=["full", "reduced"],
+        choices=["full", "reduced", "staged"],
+        help="part 3's configurations (benchmarks/scale.py's CONFIGS; staged: not by default)",
     )
     ap.add_argument("--day-zones", type=int, default=16, help="rooms of part 3's day")
     ap.add_argument("--profile-steps", type=int, default=24)

@@ -418,6 +418,26 @@ class CasadiEMPC(_NoResume):
         )
 
     # -------------------------------------------------------- multi-rate window
+    @property
+    def models_built(self) -> int:
+        """Return the number of NLPs built so far (1, or one per alignment built)."""
+        return 1 if self.st.stages is None else len(self._phases)
+
+    def build_alignments(self) -> None:
+        """Build the NLP of every alignment of a multi-rate window now, not at first use.
+
+        The single-rate NLP is built in the constructor; this puts the multi-rate window's
+        builds there too (the benchmark's setup), out of the steps' times.
+        """
+        stages = self.st.stages
+        if stages is None:
+            return
+        for phase in range(stages.coarse_steps):
+            if phase not in self._phases:
+                self._phases[phase] = self._build_phase(
+                    replace(self.st, stages=stages.at(phase)), phase
+                )
+
     def _phase(self, data: StepData) -> _Phase:
         """The NLP of the alignment of a window that starts at ``data.step_of_day``."""
         stages = self.st.stages

@@ -5,8 +5,13 @@ few closed-loop steps per point. Each point runs every configuration of :data:`C
 (the controller settings compared) and, for each, the same problem in plain CasADi
 (``benchmarks.peers.CasadiEMPC`` on the controller's own prediction structure and
 estimator: the full network, or the reduced model and its projection), alternated. The
-per-step time is the median of the warm steps (step 0 builds and solves cold). Then one
-closed-loop day of 16 rooms, W = 96, in each configuration: its cost and discomfort.
+per-step time is the median of the warm steps (step 0 builds and solves cold). With a
+multi-rate window (``staged``) hvacsim builds each alignment's model at its first step
+(hvacsim.mpc.stages) and CasADi builds every alignment's NLP in its setup, as it builds
+the single-rate one: such a point runs coarse − 1 more steps and its warm steps are those
+after step 0 at which hvacsim built nothing (the steps that built one are recorded as
+``alignment_steps_s``). Then one closed-loop day of 16 rooms, W = 96, in each
+configuration: its cost and discomfort.
 """
 
 from __future__ import annotations
@@ -33,6 +38,13 @@ CONFIGS = {
     "reduced": {
         "reduction": {"tolerance_k": 0.05},
         "solver": {"cold_options": {"tol": 1.0e-4}},
+    },
+    # the reduced model on a multi-rate window (hvacsim.mpc.stages): 4 h of plant steps,
+    # then hourly stages on the hour
+    "staged": {
+        "reduction": {"tolerance_k": 0.05},
+        "solver": {"cold_options": {"tol": 1.0e-4}},
+        "stages": {"fine": "4h", "coarse": "1h"},
     },
 }
 # the points left out of the default grid: 64 rooms beyond W = 24, whose first steps alone
@@ -80,10 +92,14 @@ def closed_loop(sc, peer: bool) -> dict:
             estimator=ctrl.estimator,
             cold_options=dict(ctrl.solver.cold_options),
         )
+        # a multi-rate window's NLP of every alignment, as the single-rate one, in the
+        # setup (hvacsim builds each alignment's model at its first step)
+        loop.controller.build_alignments()
     setup = time.perf_counter() - t0
     steps, cost, discomfort = [], 0.0, 0.0
     while loop.k < loop.n_steps:
         times = instrument.new_step()
+        built = _models_built(loop.controller)
         t = time.perf_counter()
         rec = loop.advance()
         d = rec.decision
@@ -94,6 +110,8 @@ def closed_loop(sc, peer: bool) -> dict:
                 "iterations": d.iterations,
                 "status": d.status,
                 "split": None if peer else times.as_dict(),
+                # whether the step built a model (a multi-rate window's new alignment)
+                "built": _models_built(loop.controller) > built,
             }
         )
         cost += rec.cost
@@ -110,6 +128,13 @@ def closed_loop(sc, peer: bool) -> dict:
     }
 
 
+def _models_built(controller) -> int:
+    """The models (NLPs) a controller has built so far: hvacsim's or the CasADi peer's."""
+    if hasattr(controller, "models_built"):
+        return int(controller.models_built)
+    return len(controller._models)
+
+
 def _median(values) -> float:
     return float(np.median(list(values)))
 
@@ -120,6 +145,10 @@ def point(zones: int, w: int, steps: int, config: str, peer: bool) -> dict:
     from hvacsim.simulate import structure_of
 
     sc = scenario(zones, w, steps, config)
+    if sc.stage_steps is not None:
+        # a multi-rate window builds each alignment's model at its first step: coarse − 1
+        # more steps, so that ``steps`` − 1 warm steps build nothing, as in the others
+        sc = scenario(zones, w, steps + sc.stage_steps[1] - 1, config)
     t = time.perf_counter()
     _, red = prediction_model(sc, structure_of(sc))
     reduction_s = time.perf_counter() - t
@@ -136,9 +165,15 @@ def point(zones: int, w: int, steps: int, config: str, peer: bool) -> dict:
         "bound_k": None if red is None else red.bound_k,
         "reduction_s": reduction_s if red is not None else 0.0,
     }
+    # the warm steps: after the first, those at which hvacsim built no model (the same
+    # steps of the peer, which builds every alignment in its setup)
+    warm_k = [k for k, s in enumerate(runs["hvacsim"]["steps"]) if k > 0 and not s["built"]]
+    if not warm_k:
+        raise ValueError(f"{config}, {zones} rooms, W = {w}: no warm step that builds nothing")
+    out["warm_steps"] = len(warm_k)
     for kind, run in runs.items():
         st = run["steps"]
-        warm = st[1:]
+        warm = [st[k] for k in warm_k]
         out[kind] = {
             "first_step_s": st[0]["wall_s"],
             "first_step_iterations": st[0]["iterations"],
@@ -151,6 +186,10 @@ def point(zones: int, w: int, steps: int, config: str, peer: bool) -> dict:
         if kind == "hvacsim":
             split0 = st[0]["split"]
             out[kind]["first_step_build_s"] = split0["build_model"] + split0["nlp_build"]
+            # the later steps that built a model (a multi-rate window's other alignments)
+            out[kind]["alignment_steps_s"] = [s["wall_s"] for s in st[1:] if s["built"]]
+        else:
+            out[kind]["setup_s"] = run["setup_s"]
     if peer:
         out["over_casadi"] = out["hvacsim"]["step_wall_s"] / out["casadi"]["step_wall_s"]
     # the fields of the old part 3 (fits, plot), from hvacsim's run
@@ -229,8 +268,12 @@ def plot(sc: dict, path: Path, before: Path | None = BEFORE) -> None:
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7.2, 5.0))
-    colours = {"full": "C0", "reduced": "C1"}
-    labels = {"full": "full network (default)", "reduced": "reduced model, 0.05 K"}
+    colours = {"full": "C0", "reduced": "C1", "staged": "C2"}
+    labels = {
+        "full": "full network (default)",
+        "reduced": "reduced model, 0.05 K",
+        "staged": "reduced model, stages 4 h / 1 h",
+    }
     if before is not None and before.exists():
         old = json.loads(before.read_text())
         pts = old.get("scaling", {}).get("points", [])
@@ -394,7 +437,10 @@ def report(sc: dict) -> list[str]:
         "`reduced` — `controller.reduction: {tolerance_k: 0.05}` (balanced truncation, the "
         "lowest order whose stated bound on the window's room prediction error is within "
         "0.05 K) and `controller.solver.cold_options: {tol: 1.0e-4}` (a coarser first "
-        "solve). CasADi solves the same problem: the same structure, estimator and options.",
+        "solve); `staged` — `reduced` on a multi-rate window, `controller.stages: {fine: 4h, "
+        "coarse: 1h}` (the window's first 4 h at the plant's step, then hourly stages on the "
+        "hour). CasADi solves the same problem: the same structure, estimator and options "
+        "(with stages, the same stages, data and warm start across alignments).",
         "",
         "| config | zones | W | states | bound [K] | step [s] | Ipopt own [s] | iterations "
         "| first step [s] | of which builds [s] | CasADi step [s] | CasADi iterations "
