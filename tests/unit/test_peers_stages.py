@@ -100,3 +100,41 @@ def test_the_time_map_of_the_multipliers():
     stage, state = _shifted_blocks(new, old)
     assert stage.tolist() == [1, 2, 3, 4, 5, 6, 7, 8, 8, 8, 8, 9, 9]
     assert state.tolist() == [1, 2, 3, 4, 5, 6, 7, 7, 7, 7, 8, 9, 9]
+
+
+def test_the_time_map_is_hvacsims():
+    """The peer's block map against hvacsim's own (NlpSession's time index) on its models.
+
+    For every change of alignment: the stage each flow u[k] and dynamics row starts from,
+    and the state each x[k+1], slack s[k+1] and comfort row starts from.
+    """
+    from hvacsim.mpc.solver import NlpSession
+
+    sc = load_scenario(SCENARIO, ["controller.stages={fine: 2h, coarse: 1h}"])
+    ctrl = ClosedLoop(sc).controller
+    W = ctrl.base.horizon_steps
+
+    def sources(new, old, names):
+        """(name, first index) -> the first index of the component it starts from."""
+        out = {}
+        for times_new, times_old in (
+            (new.var_times, old.var_times),
+            (new.con_times, old.con_times),
+        ):
+            full = times_new.map_from(times_old)
+            for p, key in enumerate(times_new.keys):
+                if key[0] in names and full[p] >= 0 and key[2] == 0:
+                    out[key[:2]] = times_old.keys[full[p]][1]
+        return out
+
+    for a, b in ((0, 1), (1, 2), (2, 3), (3, 0)):
+        st_old, mdl_old = ctrl._model_for(W, a)
+        st_new, mdl_new = ctrl._model_for(W, b)
+        found = sources(
+            NlpSession(mdl_new), NlpSession(mdl_old), {"u", "x", "s", "dynamics", "comfort_low"}
+        )
+        stage, state = _shifted_blocks(st_new.stage_grid, st_old.stage_grid)
+        for k in range(st_new.stage_grid.count):
+            assert found["u", k] == found["dynamics", k] == stage[k], (a, b, k)
+            assert found["x", k + 1] == found["s", k + 1] == state[k] + 1, (a, b, k)
+            assert found["comfort_low", k + 1] == state[k] + 1, (a, b, k)
