@@ -241,7 +241,7 @@ class CasadiEMPC(_NoResume):
             _refuse_unmodelled(st)
             self._phases: dict[int, _Phase] = {}
             self._last_staged: tuple[np.ndarray, np.ndarray, np.ndarray, int] | None = None
-            self._maps: dict[tuple[int, int], tuple[np.ndarray, np.ndarray]] = {}
+            self._maps: dict[tuple[int, int], tuple[np.ndarray, ...]] = {}
             return
         w = ca.SX.sym("w", nb * W)
         p = ca.SX.sym("p", n + 1 + npk * W)
@@ -537,7 +537,7 @@ class CasadiEMPC(_NoResume):
             solver_warm = ca.nlpsol(f"empc_phase{key}_warm", "ipopt", nlp, wopts)
         return _Phase(st, grid, solver, solver_warm, np.array(lbg), np.array(ubg), len(lbg) // S)
 
-    def _time_maps(self, new: _Phase, old_key: int) -> tuple[np.ndarray, np.ndarray]:
+    def _time_maps(self, new: _Phase, old_key: int) -> tuple[np.ndarray, ...]:
         """Where in the last solution (of alignment ``old_key``) each new multiplier starts.
 
         hvacsim's rule (:meth:`hvacsim.mpc.solver.NlpSession.shift_from`): a component of
@@ -545,7 +545,8 @@ class CasadiEMPC(_NoResume):
         one plant step later than i's start, or holds that time, clamped to the old
         window's range. Each block k holds stage k (u, battery power, curtailment; the
         dynamics, HVAC, grid rows) and state k + 1 (x, SOC, slack; the comfort rows).
-        Returns the maps of lam_x and of lam_g.
+        Returns the maps of lam_x and of lam_g, and the factors on their values (the
+        ratio of the stages' lengths for hvacsim's ``per_step_components``, 1 elsewhere).
         """
         key = (old_key, new.st.stages.phase if new.st.stages is not None else 0)
         maps = self._maps.get(key)
@@ -557,9 +558,21 @@ class CasadiEMPC(_NoResume):
             var_state[self.sl_x] = var_state[self.sl_soc] = var_state[self.sl_s] = True
             con_state = np.zeros(new.ng_k, dtype=bool)
             con_state[self.n + nsoc + 2 :] = True  # the comfort rows, after dynamics, HVAC, grid
+            # hvacsim's per_step_components: a stage's flows, battery power, curtailment
+            # and its HVAC and grid rows, whose multipliers scale with the stage's length
+            ratio = (
+                np.asarray(new.grid.lengths, float) / np.asarray(old.grid.lengths, float)[stage_src]
+            )
+            var_scaled = np.zeros(self.nb, dtype=bool)
+            var_scaled[self.sl_u] = var_scaled[self.sl_b] = True
+            var_scaled[self.i_curt] = True
+            con_scaled = np.zeros(new.ng_k, dtype=bool)
+            con_scaled[self.n + nsoc : self.n + nsoc + 2] = True  # the HVAC and grid rows
             maps = (
                 _element_map(stage_src, state_src, var_state),
                 _element_map(stage_src, state_src, con_state),
+                np.where(var_scaled[None, :], ratio[:, None], 1.0).ravel(),
+                np.where(con_scaled[None, :], ratio[:, None], 1.0).ravel(),
             )
             self._maps[key] = maps
         return maps
@@ -615,10 +628,10 @@ class CasadiEMPC(_NoResume):
         solver = ph.solver
         if warm and self.warm == "duals" and self._last_staged is not None:
             _, lam_x, lam_g, old_key = self._last_staged
-            var_map, con_map = self._time_maps(ph, old_key)
+            var_map, con_map, var_scale, con_scale = self._time_maps(ph, old_key)
             solver = ph.solver_warm
-            kwargs["lam_x0"] = lam_x[var_map]
-            kwargs["lam_g0"] = lam_g[con_map]
+            kwargs["lam_x0"] = lam_x[var_map] * var_scale
+            kwargs["lam_g0"] = lam_g[con_map] * con_scale
         t_solve = time.perf_counter()
         r = solver(**kwargs)
         solver_wall = time.perf_counter() - t_solve

@@ -148,7 +148,31 @@ def build_model(st: Structure) -> pyo.ConcreteModel:
     if grid is not None and st.stages is not None:
         mdl.stage_boundaries = grid.boundaries
         mdl.shift_group = (st.horizon_steps, st.stages.fine_steps, st.stages.coarse_steps)
+        mdl.per_step_components = PER_STEP
     return mdl
+
+
+# a stage's quantities whose multipliers grow with the stage's length (their cost is paid
+# over its steps), scaled when the warm start maps them onto a stage of another length; the
+# dynamics' and the SOC's multipliers are costates of a state, which no length scales.
+# Measured, row-of-five-rooms, stages 4 h / 1 h, two days from 15 April (core 1): 1,612 ->
+# 1,443 iterations; from 15 January 1,323 -> 1,305.
+PER_STEP = frozenset(
+    {
+        "u",
+        "pgrid",
+        "pcurt",
+        "pb",
+        "pch",
+        "pdis",
+        "qh",
+        "v",
+        "hvac_limits",
+        "grid_balance",
+        "curtail_limit",
+        "room_input",
+    }
+)
 
 
 def model_steps(st: Structure) -> int:

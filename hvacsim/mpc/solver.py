@@ -583,9 +583,10 @@ class NlpSession:
         # each variable's and constraint's place in time, for the shifted multipliers
         timed: set[str] = getattr(mdl, "time_first_index", set())
         bounds = getattr(mdl, "stage_boundaries", None)
-        self.var_times = _TimeIndex(self.variables, timed, bounds)
-        self.con_times = _TimeIndex(self.nlp.get_pyomo_constraints(), timed, bounds)
-        self._shift_maps: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        per_step = frozenset(getattr(mdl, "per_step_components", ()))
+        self.var_times = _TimeIndex(self.variables, timed, bounds, per_step)
+        self.con_times = _TimeIndex(self.nlp.get_pyomo_constraints(), timed, bounds, per_step)
+        self._shift_maps: dict[int, tuple[np.ndarray, ...]] = {}
         self.duals: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
         self._scatter_plans: dict[tuple[str, ...], tuple] = {}
         # one Ipopt problem per set of options, reused from solve to solve (its bounds,
@@ -661,11 +662,11 @@ class NlpSession:
         kwargs = {}
         if source is not None and source.duals is not None:
             mult_g, z_l, z_u = source.duals
-            con_map, var_map = self.shift_from(source)
+            con_map, con_scale, var_map, var_scale = self.shift_from(source)
             kwargs = {
-                "lagrange": np.where(con_map >= 0, mult_g[np.maximum(con_map, 0)], 0.0),
-                "zl": z_l[var_map],
-                "zu": z_u[var_map],
+                "lagrange": np.where(con_map >= 0, mult_g[np.maximum(con_map, 0)], 0.0) * con_scale,
+                "zl": z_l[var_map] * var_scale,
+                "zu": z_u[var_map] * var_scale,
             }
         problem.iterations, problem.callback_time_s = 0, 0.0
         t_solve = time.perf_counter()
@@ -701,28 +702,33 @@ class NlpSession:
             objective=objective,
         )
 
-    def shift_from(self, source: NlpSession) -> tuple[np.ndarray, np.ndarray]:
+    def shift_from(self, source: NlpSession) -> tuple[np.ndarray, ...]:
         """Map the multipliers of ``source``'s last solve one step forward onto this NLP.
 
-        For each of this NLP's constraints, the position of the constraint of ``source``
-        at the same place one plant step later (-1: none, its multiplier starts at 0);
-        for each free variable, the free variable of ``source`` whose bound multipliers
-        it starts from. A component indexed by time maps to the same component at the
-        stage of ``source`` that starts one step later, or holds that time (a stage of
-        several steps, :mod:`hvacsim.mpc.stages`), the last one beyond its window; any
-        other component maps to itself. ``source`` may be this session: the one-step
-        shift of the same window.
+        Returns, for each of this NLP's constraints, the position of the constraint of
+        ``source`` at the same place one plant step later (-1: none, its multiplier
+        starts at 0) and the factor on its multiplier; for each free variable, the free
+        variable of ``source`` whose bound multipliers it starts from and their factor
+        (the ratio of the stages' lengths for the model's ``per_step_components``, 1
+        elsewhere). A component indexed by time maps to the same component at the stage
+        of ``source`` that starts one step later, or holds that time (a stage of several
+        steps, :mod:`hvacsim.mpc.stages`), the last one beyond its window; any other
+        component maps to itself. ``source`` may be this session: the one-step shift of
+        the same window.
         """
         key = id(source)
         maps = self._shift_maps.get(key)
         if maps is None:
             con_map = self.con_times.map_from(source.con_times)
-            var_full = self.var_times.map_from(source.var_times)[self.callbacks.free]
+            con_scale = self.con_times.scale_from(source.con_times, con_map)
+            var_all = self.var_times.map_from(source.var_times)
+            var_scale = self.var_times.scale_from(source.var_times, var_all)[self.callbacks.free]
+            var_full = var_all[self.callbacks.free]
             var_red = np.where(var_full >= 0, source.callbacks.reduced[np.maximum(var_full, 0)], -1)
             own = np.arange(len(self.callbacks.free))
             if source is not self and (var_red < 0).any():
                 raise ValueError("the NLPs' variables do not correspond: no shifted start")
-            maps = (con_map, np.where(var_red >= 0, var_red, own))
+            maps = (con_map, con_scale, np.where(var_red >= 0, var_red, own), var_scale)
             self._shift_maps[key] = maps
         return maps
 
@@ -790,7 +796,14 @@ class _TimeIndex:
     (i itself without boundaries: a window of one-step stages).
     """
 
-    def __init__(self, components: list, timed: set[str], boundaries: np.ndarray | None) -> None:
+    def __init__(
+        self,
+        components: list,
+        timed: set[str],
+        boundaries: np.ndarray | None,
+        per_step: frozenset[str] = frozenset(),
+    ) -> None:
+        self.per_step = per_step
         self.keys: list[tuple] = []
         self.where: dict[tuple, int] = {}
         first: dict[str, set[int]] = {}
@@ -818,6 +831,30 @@ class _TimeIndex:
         """Return the indices of ``name`` that start at ``steps``, or hold them (clamped)."""
         at = np.searchsorted(self.steps[name], steps, side="right") - 1
         return self.first[name][np.clip(at, 0, len(self.first[name]) - 1)]
+
+    def length(self, index: int) -> float:
+        """Return the plant steps of stage ``index``.
+
+        1 without boundaries; the last stage's for the window's last state.
+        """
+        if self.boundaries is None:
+            return 1.0
+        i = min(int(index), len(self.boundaries) - 2)
+        return float(self.boundaries[i + 1] - self.boundaries[i])
+
+    def scale_from(self, source: _TimeIndex, positions: np.ndarray) -> np.ndarray:
+        """Return the factor on each multiplier taken from ``source`` at ``positions``.
+
+        A component named in ``per_step`` is a stage's quantity whose multiplier grows with
+        the stage's length (its cost is paid over the stage's steps): its multiplier is
+        scaled by this stage's length over that of the stage it comes from. 1 elsewhere.
+        """
+        out = np.ones(len(self.keys))
+        for p, key in enumerate(self.keys):
+            if key[0] in self.per_step and positions[p] >= 0:
+                src = source.keys[positions[p]]
+                out[p] = self.length(key[1]) / source.length(src[1])
+        return out
 
     def map_from(self, source: _TimeIndex) -> np.ndarray:
         """For each component, the position in ``source`` of it one plant step later.
