@@ -51,7 +51,10 @@ CONFIGS = {
 # take many minutes in either configuration (benchmarks/README.md)
 HORIZONS = (24, 48, 96, 192)
 ZONES = (1, 4, 16, 64)
-SKIP = {(c, 64, w) for c in CONFIGS for w in (48, 96, 192)}
+SKIP = {(c, 64, w) for c in CONFIGS for w in (48, 96, 192)} - {("staged", 64, 96)}
+# the points run without their CasADi twin: 64 rooms on a multi-rate window, where CasADi
+# takes 282 s to build one alignment's NLP at W = 24 (19 min for the four, measured)
+NO_PEER = {("staged", 64, 24), ("staged", 64, 96)}
 DAY_ZONES = 16
 
 
@@ -206,11 +209,14 @@ def point(zones: int, w: int, steps: int, config: str, peer: bool) -> dict:
 
 
 def grid(horizons, zones, steps: int, configs, peer: bool = True) -> dict:
-    """Every point of the grid in every configuration (:data:`SKIP` left out)."""
+    """Every point of the grid in every configuration (:data:`SKIP` left out).
+
+    Each against CasADi with ``peer``, but the points of :data:`NO_PEER`.
+    """
     from benchmarks.bench import fits
 
     points = [
-        point(z, w, steps, c, peer)
+        point(z, w, steps, c, peer and (c, z, w) not in NO_PEER)
         for z in zones
         for w in horizons
         for c in configs
@@ -345,10 +351,13 @@ def target_rows(sc: dict, targets: dict) -> list[tuple[str, float | None, float,
     """(target, measured, limit, format) of part 3, for bench.targets."""
     pts = sc["points"]
     rows: list[tuple[str, float | None, float, str]] = []
-    r16 = _find(pts, "reduced", 16, 96)
+    # the fastest configuration measured: the multi-rate window where it ran
+    fast = next((c for c in ("staged", "reduced") if _find(pts, c, 16, 96) is not None), "reduced")
+    what = {"reduced": "reduced model", "staged": "reduced model, stages 4 h / 1 h"}[fast]
+    r16 = _find(pts, fast, 16, 96)
     rows.append(
         (
-            "16 rooms, W = 96, reduced model: warm step ≤ 0.15 s (median)",
+            f"16 rooms, W = 96, {what}: warm step ≤ 0.15 s (median)",
             None if r16 is None else r16["step_wall_s"],
             targets["rooms16_step_s"],
             "{:.3f} s",
@@ -356,27 +365,29 @@ def target_rows(sc: dict, targets: dict) -> list[tuple[str, float | None, float,
     )
     rows.append(
         (
-            "16 rooms, W = 96, reduced model: first step ≤ 3 s",
+            f"16 rooms, W = 96, {what}: first step ≤ 3 s",
             None if r16 is None else r16["hvacsim"]["first_step_s"],
             targets["rooms16_first_step_s"],
             "{:.1f} s",
         )
     )
     d = sc.get("day", {}) if sc.get("day_zones", DAY_ZONES) == DAY_ZONES else {}
-    if "full" in d and "reduced" in d:
-        rel = abs(d["reduced"]["cost"] / d["full"]["cost"] - 1.0)
+    for c in ("reduced", "staged"):
+        if "full" not in d or c not in d:
+            continue
+        rel = abs(d[c]["cost"] / d["full"]["cost"] - 1.0)
         rows.append(
             (
-                "16 rooms, a day: reduced model's cost within 0.5 % of the full network's",
+                f"16 rooms, a day: {c} configuration's cost within 0.5 % of the full network's",
                 100 * rel,
                 100 * targets["rooms16_day_cost_rel"],
                 "{:.3f} %",
             )
         )
-        more = d["reduced"]["discomfort_kh"] - d["full"]["discomfort_kh"]
+        more = d[c]["discomfort_kh"] - d["full"]["discomfort_kh"]
         rows.append(
             (
-                "16 rooms, a day: no more discomfort than the full network's [K·h more]",
+                f"16 rooms, a day: {c}: no more discomfort than the full network's [K·h more]",
                 more,
                 1e-9,
                 "{:.4f} K·h",
@@ -612,15 +623,35 @@ def why(sc: dict) -> list[str]:
             f"({h['first_step_iterations']} iterations at tol 1e-4; the full network's first "
             f"step takes {f16['hvacsim']['first_step_s']:.1f} s)."
         )
-    big = [p for p in pts if p["zones"] == 64]
-    if big:
-        b = min(big, key=lambda p: p["step_wall_s"])
+    s16 = _find(pts, "staged", 16, 96)
+    if s16:
+        h = s16["hvacsim"]
+        peer = (
+            f"; CasADi on the same staged problem {s16['casadi']['step_wall_s']:.3f} s"
+            if "casadi" in s16
+            else ""
+        )
         out.append(
-            f"- **64 rooms**: at W = {b['horizon_steps']} the faster configuration "
-            f"({b['config']}, {b['states']} states) already takes {b['step_wall_s']:.2f} s per "
-            f"warm step ({b['hvacsim']['iterations']:.0f} iterations; CasADi "
-            f"{b['casadi']['step_wall_s']:.2f} s in {b['casadi']['iterations']:.0f}); W = 96 was "
-            "not run in the default grid."
+            f"- **16 rooms, W = 96, stages 4 h / 1 h**: {h['step_wall_s']:.3f} s per warm step "
+            f"({h['iterations']:.0f} iterations, the steps that built no alignment's model)"
+            f"{peer}; first step {h['first_step_s']:.1f} s. The steps that build the other "
+            "alignments' models (three, one each at steps 1-3) take "
+            + ", ".join(f"{t:.1f}" for t in h.get("alignment_steps_s", []))
+            + " s."
+        )
+    for w in sorted({p["horizon_steps"] for p in pts if p["zones"] == 64}):
+        at = [p for p in pts if p["zones"] == 64 and p["horizon_steps"] == w]
+        b = min(at, key=lambda p: p["step_wall_s"])
+        peer = (
+            f"; CasADi {b['casadi']['step_wall_s']:.2f} s in {b['casadi']['iterations']:.0f}"
+            if "casadi" in b
+            else "; not run in CasADi"
+        )
+        out.append(
+            f"- **64 rooms, W = {w}**: the fastest configuration ({b['config']}, "
+            f"{b['states']} states) takes {b['step_wall_s']:.2f} s per warm step "
+            f"({b['hvacsim']['iterations']:.0f} iterations{peer}); its first step "
+            f"{b['hvacsim']['first_step_s']:.1f} s."
         )
     for c, f in sc["fits"].items():
         g, h = f["fit_step_wall_s"], f["fit_step_wall_per_iteration_s"]
