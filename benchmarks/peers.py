@@ -341,7 +341,7 @@ class CasadiEMPC(_NoResume):
         if self.st.stages is not None:
             return self._step_staged(data)
         t0 = time.perf_counter()
-        st, W, nb = self.st, self.W, self.nb
+        W, nb = self.W, self.nb
         temps0 = self.estimator.estimate(data)  # x_0, the node temperatures
         p = self._params(data, temps0)
         lbx = np.tile(self.lbx_blk, W)
@@ -369,17 +369,30 @@ class CasadiEMPC(_NoResume):
             x = np.asarray(r["x"]).ravel()
             self.last = (x, np.asarray(r["lam_x"]).ravel(), np.asarray(r["lam_g"]).ravel())
             plan = self._plan(data, temps0, x, float(r["f"]))
+        return self._decide(t0, data, plan if ok else None, status, stats, solver_wall, ipopt_own)
+
+    def _decide(
+        self,
+        t0: float,
+        data: StepData,
+        plan: Plan | None,
+        status: str,
+        stats: dict,
+        solver_wall: float,
+        ipopt_own: float | None,
+    ) -> Decision:
+        """The step's decision: the plan's first control, or (no plan) the shifted last one."""
+        if plan is not None:
             self.previous = plan
-            control = plan.first_control()
-            objective = plan.objective
+            control, objective = plan.first_control(), plan.objective
         else:
-            plan, control = _fallback(st, self.previous)
-            self.previous, objective = plan, float("nan")
+            self.previous, control = _fallback(self.st, self.previous)
+            objective = float("nan")
             status = f"fallback-shifted-plan: {status}"
         self.estimator.applied(control, data)
         return Decision(
             control=control,
-            plan=plan if ok else None,
+            plan=plan,
             status=status,
             iterations=int(stats.get("iter_count", 0)),
             objective=objective,
@@ -649,24 +662,7 @@ class CasadiEMPC(_NoResume):
                 phase,
             )
             plan = self._staged_plan(ph, values, data, temps0, x, float(r["f"]))
-            self.previous = plan
-            control = plan.first_control()
-            objective = plan.objective
-        else:
-            plan, control = _fallback(st, self.previous)
-            self.previous, objective = plan, float("nan")
-            status = f"fallback-shifted-plan: {status}"
-        self.estimator.applied(control, data)
-        return Decision(
-            control=control,
-            plan=plan if ok else None,
-            status=status,
-            iterations=int(stats.get("iter_count", 0)),
-            objective=objective,
-            solve_time_s=time.perf_counter() - t0,
-            solver_time_s=solver_wall,
-            ipopt_time_s=ipopt_own,
-        )
+        return self._decide(t0, data, plan if ok else None, status, stats, solver_wall, ipopt_own)
 
     def _staged_plan(
         self,
