@@ -514,19 +514,27 @@ IPOPT_TIMERS = (
 def profile(zones: int = 16, w: int = 96, config: str = "reduced", warm_steps: int = 3) -> dict:
     """Where a warm step's time goes: Ipopt's own timing statistics, median over steps.
 
-    The loop runs ``warm_steps`` + 1 steps with ``print_timing_statistics``; Ipopt's
-    printout of each warm step is captured and its wall times read.
+    The loop runs ``warm_steps`` + 1 steps with ``print_timing_statistics`` (with a
+    multi-rate window, ``warm_steps`` after those that build its alignments' models);
+    Ipopt's printout of each warm step is captured and its wall times read.
     """
     import re
 
     from hvacsim.mpc.solver import _captured_stdout
 
-    data = scenario_data(zones, w, warm_steps + 1, config)
+    # a multi-rate window builds its other alignments' models at steps 1 … coarse − 1:
+    # those steps are not profiled either
+    first = 1
+    staged = validate_data(scenario_data(zones, w, 1, config)).stage_steps
+    if staged is not None:
+        first = staged[1]
+    data = scenario_data(zones, w, warm_steps + first, config)
     opts = data["controller"]["solver"].setdefault("options", {})
     opts.update({"print_timing_statistics": "yes", "print_level": 3})
     sc = validate_data(data)
     loop = ClosedLoop(sc)
-    loop.advance()  # the cold step, not profiled
+    for _ in range(first):  # the cold step (and the alignments' builds), not profiled
+        loop.advance()
     per: dict[str, list[float]] = {label: [] for label, _ in IPOPT_TIMERS}
     walls, iters = [], []
     for _ in range(warm_steps):
@@ -592,6 +600,21 @@ if __name__ == "__main__":
     raise SystemExit(main())
 
 
+def _kkt_sentence(prof: dict) -> str:
+    """The profile's share of MUMPS in a warm step, and why it is that large."""
+    kkt = prof["ipopt_wall_s"].get(IPOPT_TIMERS[1][0])
+    if not kkt:
+        return ""
+    return (
+        f" Of a warm step ({prof['config']}, profiled apart: {prof['step_wall_s']:.3f} s, "
+        f"{prof['iterations']:.0f} iterations), MUMPS' factorisations and solves of the KKT "
+        f"system take {kkt:.3f} s ({100 * kkt / prof['step_wall_s']:.0f} %): the reduced A is "
+        "dense (a balanced state is a building-wide mode), so each stage of the window "
+        "carries a dense block of the states, the room inputs, flows and slacks, and the "
+        "factorisation costs about the stages times that block's cube."
+    )
+
+
 def why(sc: dict) -> list[str]:
     """The measured reasons for part 3's misses (bullets of the report)."""
     pts, out = sc["points"], []
@@ -606,16 +629,8 @@ def why(sc: dict) -> list[str]:
             f"{r16['casadi']['step_wall_s']:.3f} s: Ipopt's own time is "
             f"{h['ipopt_time_s']:.3f} s of it ({h['iterations']:.0f} iterations)."
         )
-        if prof:
-            kkt = prof["ipopt_wall_s"].get(IPOPT_TIMERS[1][0])
-            if kkt:
-                line += (
-                    f" Of a warm step, MUMPS' factorisations and solves of the KKT system take "
-                    f"{kkt:.3f} s ({100 * kkt / prof['step_wall_s']:.0f} %): the reduced A is "
-                    "dense (a balanced state is a building-wide mode), so each step of the "
-                    "window carries a dense block of the states, the room inputs, flows and "
-                    "slacks, and the factorisation costs about W times that block's cube."
-                )
+        if prof and prof.get("config", "reduced") == "reduced":
+            line += _kkt_sentence(prof)
         out.append(line)
         out.append(
             f"- **First step**: {h['first_step_s']:.1f} s, of which {h['first_step_build_s']:.1f} "
@@ -638,6 +653,7 @@ def why(sc: dict) -> list[str]:
             "alignments' models (three, one each at steps 1-3) take "
             + ", ".join(f"{t:.1f}" for t in h.get("alignment_steps_s", []))
             + " s."
+            + (_kkt_sentence(prof) if prof and prof.get("config") == "staged" else "")
         )
     for w in sorted({p["horizon_steps"] for p in pts if p["zones"] == 64}):
         at = [p for p in pts if p["zones"] == 64 and p["horizon_steps"] == w]
