@@ -249,7 +249,6 @@ class CasadiEMPC(_NoResume):
         ahu = st.air_handler
         x_prev, soc_prev = p[0:n], p[n]
         obj, g, lbg, ubg = 0, [], [], []
-        room = [int(i) for i in th.zone_index]
         for k in range(W):
             blk = w[k * nb : (k + 1) * nb]
             pk = p[n + 1 + k * npk : n + 1 + (k + 1) * npk]
@@ -270,19 +269,9 @@ class CasadiEMPC(_NoResume):
                 lbg.append(0.0)
                 ubg.append(0.0)
                 soc_prev = soc_next
-            g.append(p_hvac)
-            lbg.append(0.0)
-            ubg.append(float(ahu.power_max_kw))
-            p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
-            g.append(p_grid)
-            lbg.append(0.0)
-            ubg.append(np.inf)
-            s = blk[self.sl_s]
-            y = ca.vertcat(*[x_next[room[z]] for z in range(m)])
-            g.append(s - wmin * (tmin - y))
-            g.append(s - wmax * (y - tmax))
-            lbg += [0.0] * (2 * m)
-            ubg += [np.inf] * (2 * m)
+            p_grid, s = self._stage_rows(
+                blk, x_next, p_hvac, pbat, pload, pv, (tmin, tmax, wmin, wmax), g, lbg, ubg
+            )
             obj += price * p_grid * dt_h + st.comfort_penalty_per_kh * dt_h * ca.sum1(s)
             x_prev = x_next
         self.ng_k = len(lbg) // W
@@ -303,6 +292,30 @@ class CasadiEMPC(_NoResume):
             wopts = {**opts, "ipopt": {**opts["ipopt"], **WARM_OPTIONS}}
             wopts["ipopt"]["warm_start_init_point"] = "yes"
             self.solver_warm = ca.nlpsol("empc_warm", "ipopt", nlp, wopts)
+
+    def _stage_rows(self, blk, x_next, p_hvac, pbat, pload, pv, band, g, lbg, ubg):
+        """Append a stage's HVAC, grid and comfort rows to ``g``; return P_T and the slack.
+
+        ``band``: the stage's (tmin, tmax, wmin, wmax) parameters; ``lbg``/``ubg`` get the
+        rows' bounds.
+        """
+        m = self.m
+        room = [int(i) for i in self.st.thermal.zone_index]
+        g.append(p_hvac)
+        lbg.append(0.0)
+        ubg.append(float(self.st.air_handler.power_max_kw))
+        p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
+        g.append(p_grid)
+        lbg.append(0.0)
+        ubg.append(np.inf)
+        s = blk[self.sl_s]
+        tmin, tmax, wmin, wmax = band
+        y = ca.vertcat(*[x_next[room[z]] for z in range(m)])
+        g.append(s - wmin * (tmin - y))
+        g.append(s - wmax * (y - tmax))
+        lbg += [0.0] * (2 * m)
+        ubg += [np.inf] * (2 * m)
+        return p_grid, s
 
     def _params(self, data: StepData, temps0: np.ndarray) -> np.ndarray:
         """The parameter vector p: x_0, SOC_0 and each step's data."""
@@ -519,19 +532,9 @@ class CasadiEMPC(_NoResume):
                 lbg.append(0.0)
                 ubg.append(0.0)
                 soc_prev = soc_next
-            g.append(p_hvac)
-            lbg.append(0.0)
-            ubg.append(float(ahu.power_max_kw))
-            p_grid = p_hvac + pload + pbat - pv + blk[self.i_curt]
-            g.append(p_grid)
-            lbg.append(0.0)
-            ubg.append(np.inf)
-            s = blk[self.sl_s]
-            y = ca.vertcat(*[x_next[room[z]] for z in range(m)])
-            g.append(s - wmin * (tmin - y))
-            g.append(s - wmax * (y - tmax))
-            lbg += [0.0] * (2 * m)
-            ubg += [np.inf] * (2 * m)
+            p_grid, s = self._stage_rows(
+                blk, x_next, p_hvac, pbat, pload, pv, (tmin, tmax, wmin, wmax), g, lbg, ubg
+            )
             obj += price * p_grid * length * dt_h + penalty * dt_h * ca.sum1(s)
             x_prev = x_next
         opts = {
