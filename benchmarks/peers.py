@@ -147,6 +147,18 @@ def _fallback(st: Structure, previous: Plan | None):
     return None, Control(st.air_handler.flow_min_kg_s.copy(), 0.0)
 
 
+def _solve(solver, kwargs: dict):
+    """Call an nlpsol; return its result, success, status, stats, wall and Ipopt's own time."""
+    t_solve = time.perf_counter()
+    r = solver(**kwargs)
+    solver_wall = time.perf_counter() - t_solve
+    stats = solver.stats()
+    _, ipopt_own = _ipopt_own_time(stats)
+    ok = bool(stats.get("success"))
+    status = "optimal" if ok else str(stats.get("return_status"))
+    return r, ok, status, stats, solver_wall, ipopt_own
+
+
 class _NoResume:
     """The peers run whole days in the benchmark: no checkpoint, no resumed run."""
 
@@ -371,13 +383,7 @@ class CasadiEMPC(_NoResume):
                 kwargs["lam_g0"] = self._shift(lam_g, self.ng_k)
         else:
             kwargs["x0"] = self._cold(data, temps0)
-        t_solve = time.perf_counter()
-        r = solver(**kwargs)
-        solver_wall = time.perf_counter() - t_solve
-        stats = solver.stats()
-        _, ipopt_own = _ipopt_own_time(stats)
-        ok = bool(stats.get("success"))
-        status = "optimal" if ok else str(stats.get("return_status"))
+        r, ok, status, stats, solver_wall, ipopt_own = _solve(solver, kwargs)
         if ok:
             x = np.asarray(r["x"]).ravel()
             self.last = (x, np.asarray(r["lam_x"]).ravel(), np.asarray(r["lam_g"]).ravel())
@@ -648,13 +654,7 @@ class CasadiEMPC(_NoResume):
             solver = ph.solver_warm
             kwargs["lam_x0"] = lam_x[var_map] * var_scale
             kwargs["lam_g0"] = lam_g[con_map] * con_scale
-        t_solve = time.perf_counter()
-        r = solver(**kwargs)
-        solver_wall = time.perf_counter() - t_solve
-        stats = solver.stats()
-        _, ipopt_own = _ipopt_own_time(stats)
-        ok = bool(stats.get("success"))
-        status = "optimal" if ok else str(stats.get("return_status"))
+        r, ok, status, stats, solver_wall, ipopt_own = _solve(solver, kwargs)
         if ok:
             x = np.asarray(r["x"]).ravel()
             phase = ph.st.stages.phase if ph.st.stages is not None else 0
