@@ -420,18 +420,22 @@ class CasadiEMPC(_NoResume):
             ipopt_time_s=ipopt_own,
         )
 
+    def _blocks(self, x: np.ndarray, count: int, data: StepData, temps0: np.ndarray):
+        """A solution's ``count`` blocks and its temperatures, flows, SOC and battery power."""
+        blk = x.reshape(count, self.nb)
+        temps = np.vstack([temps0, blk[:, self.sl_x]])
+        flows = blk[:, self.sl_u]
+        if self.st.battery is None:
+            return blk, temps, flows, np.full(count + 1, np.nan), np.zeros(count)
+        soc = np.concatenate([[_measured_soc(self.st, data)], blk[:, self.sl_soc].ravel()])
+        b = blk[:, self.sl_b]
+        pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
+        return blk, temps, flows, soc, pb
+
     def _plan(self, data: StepData, temps0: np.ndarray, x: np.ndarray, objective: float) -> Plan:
         """The plan of a solution ``x`` from the node temperatures ``temps0``."""
         st, W, m = self.st, self.W, self.m
-        blk = x.reshape(W, self.nb)
-        temps = np.vstack([temps0, blk[:, self.sl_x]])
-        flows = blk[:, self.sl_u]
-        if st.battery is None:
-            soc, pb = np.full(W + 1, np.nan), np.zeros(W)
-        else:
-            soc = np.concatenate([[_measured_soc(st, data)], blk[:, self.sl_soc].ravel()])
-            b = blk[:, self.sl_b]
-            pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
+        blk, temps, flows, soc, pb = self._blocks(x, W, data, temps0)
         fan, chiller, p_hvac = _powers(st, temps, flows, data.disturbances)
         curt = blk[:, self.i_curt]
         grid = p_hvac + data.load_kw + pb - data.pv_kw + curt
@@ -679,15 +683,7 @@ class CasadiEMPC(_NoResume):
         """The plan over the plant's steps of a staged solution (hvacsim's expanded_plan)."""
         st, grid, m = ph.st, ph.grid, self.m
         S = grid.count
-        blk = x.reshape(S, self.nb)
-        temps = np.vstack([temps0, blk[:, self.sl_x]])
-        flows = blk[:, self.sl_u]
-        if st.battery is None:
-            soc, pb = np.full(S + 1, np.nan), np.zeros(S)
-        else:
-            soc = np.concatenate([[_measured_soc(st, data)], blk[:, self.sl_soc].ravel()])
-            b = blk[:, self.sl_b]
-            pb = b[:, 0] if self.nbat == 1 else b[:, 0] - b[:, 1]
+        blk, temps, flows, soc, pb = self._blocks(x, S, data, temps0)
         d = np.asarray(values["d"], dtype=float)  # the stages' mean disturbances
         fan, chiller, p_hvac = _powers(st, temps, flows, d)
         curt = blk[:, self.i_curt]
