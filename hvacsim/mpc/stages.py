@@ -13,8 +13,10 @@ the warm start carries them over as they are, and a warm solve takes as few iter
 on the single-rate window. There are ``coarse_steps`` alignments, each a model of its own
 (built at its first use); each step's solve starts from the multipliers of the step
 before, on another alignment's model, mapped by time (:meth:`hvacsim.mpc.solver.NlpSession.
-shift_from`). Measured, 16 rooms, a reduced model, W = 96, stages of 2 h / 1 h, 12 steps:
-the warm solves take 3-4 iterations, 11-33 with stages that move with the window.
+shift_from`; the multipliers of a stage's cost-carrying quantities scaled by the ratio of
+the stages' lengths, :data:`hvacsim.mpc.model.PER_STEP`). Measured, 16 rooms, a reduced
+model, W = 96, stages of 2 h / 1 h, 12 steps: the warm solves take 3-4 iterations, 11-33
+with stages that move with the window.
 
 Over a stage of n steps the controls are held: flows u, room input v, heat q_h and the
 battery's power. With v and q_h held the RC network's n steps are exact::
