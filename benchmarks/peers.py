@@ -128,15 +128,16 @@ def _symbolic_step(st: Structure, x, u, d):
     return x_next, p_hvac
 
 
-def _symbolic_battery(st: Structure, soc, power):
-    """SOC_{k+1} and the net battery power P_b,k (> 0 charging) of one step, symbolically;
-    ``power``: [P_b] (paper) or [P_ch, P_dis] (split)."""
+def _symbolic_battery(st: Structure, soc, power, steps: int = 1):
+    """SOC_{k+1} and the net battery power P_b,k (> 0 charging) of one step (or of a
+    stage of ``steps`` steps), symbolically; ``power``: [P_b] (paper) or [P_ch, P_dis]
+    (split)."""
     bat = st.battery
     if bat.model == "paper":
         net, stored = power[0], bat.stored_kw(power[0])
     else:
         net, stored = power[0] - power[1], bat.stored_kw(power[0], power[1])
-    return bat.soc_after(soc, stored, st.dt_h), net
+    return bat.soc_after(soc, stored, st.dt_h, steps), net
 
 
 def _fallback(st: Structure, previous: Plan | None):
@@ -508,7 +509,6 @@ class CasadiEMPC(_NoResume):
         w = ca.SX.sym("w", nb * S)
         p = ca.SX.sym("p", n + 1 + npk * S)
         dt_h, penalty = st.dt_h, st.comfort_penalty_per_kh
-        keep = 0.0 if bat is None else 1.0 - bat.decay_per_step
         x_prev, soc_prev = p[0:n], p[n]
         obj, g, lbg, ubg = 0, [], [], []
         for k, length in enumerate(grid.lengths):
@@ -533,12 +533,8 @@ class CasadiEMPC(_NoResume):
             if bat is not None:
                 soc_next = blk[n]
                 power = [blk[i] for i in range(self.sl_b.start, self.sl_b.stop)]
-                if bat.model == "paper":
-                    pbat, stored = power[0], bat.stored_kw(power[0])
-                else:
-                    pbat, stored = power[0] - power[1], bat.stored_kw(power[0], power[1])
-                gain = sum(keep**j for j in range(length)) * dt_h / bat.capacity_kwh
-                g.append(soc_next - (keep**length * soc_prev + stored * gain))
+                soc_pred, pbat = _symbolic_battery(st, soc_prev, power, int(length))
+                g.append(soc_next - soc_pred)
                 lbg.append(0.0)
                 ubg.append(0.0)
                 soc_prev = soc_next

@@ -199,8 +199,11 @@ class Battery(BaseModel):
         return float(soc)
 
     # ------------------------------------------------------------------ physics
-    def soc_after(self, soc: Any, stored_kw: Any, dt_h: float) -> Any:
-        """SOC⁺ = (1 − ν) SOC + stored_kw · τ / Q [-] (numbers or Pyomo terms).
+    def soc_after(self, soc: Any, stored_kw: Any, dt_h: float, steps: Any = 1) -> Any:
+        """SOC⁺ = (1 − ν) SOC + stored_kw · τ / Q [-] (numbers, arrays or symbolic terms).
+
+        Over ``steps`` steps with ``stored_kw`` held (a multi-rate window's stage):
+        (1 − ν)ⁿ SOC + Σ_{j<n} (1 − ν)ʲ stored_kw · τ / Q, exactly.
 
         Parameters
         ----------
@@ -210,8 +213,15 @@ class Battery(BaseModel):
             Power going into storage, after losses [kW].
         dt_h
             Step τ [h].
+        steps
+            n, the steps (an integer, or an array of them).
         """
-        return (1.0 - self.decay_per_step) * soc + stored_kw * dt_h / self.capacity_kwh
+        keep = 1.0 - self.decay_per_step
+        if isinstance(steps, int) and steps == 1:
+            return keep * soc + stored_kw * dt_h / self.capacity_kwh
+        n = np.asarray(steps) if not isinstance(steps, int) else steps
+        held = n if keep == 1.0 else (1.0 - keep**n) / (1.0 - keep)  # Σ_{j<n} (1 − ν)ʲ
+        return keep**n * soc + stored_kw * held * dt_h / self.capacity_kwh
 
     def soc_next(self, soc: float, power_kw: float, dt_h: float) -> float:
         """SOC after a step at the net power ``power_kw`` (> 0 charging) [kW]."""
@@ -290,23 +300,11 @@ class Battery(BaseModel):
             initialize=self.soc_min,
         )
         self._add_power(mdl)
-        keep = 1.0 - self.decay_per_step
 
-        if stage_steps is None:
-
-            @mdl.Constraint(mdl.K)
-            def soc_dynamics(b, k):
-                return b.soc[k + 1] == keep * b.soc[k] + self._stored_term(b, k) * dt_h / (
-                    self.capacity_kwh
-                )
-
-        else:
-
-            @mdl.Constraint(mdl.K)
-            def soc_dynamics(b, k):
-                n = stage_steps[k]
-                gain = sum(keep**j for j in range(n)) * dt_h / self.capacity_kwh
-                return b.soc[k + 1] == keep**n * b.soc[k] + self._stored_term(b, k) * gain
+        @mdl.Constraint(mdl.K)
+        def soc_dynamics(b, k):
+            n = 1 if stage_steps is None else stage_steps[k]
+            return b.soc[k + 1] == self.soc_after(b.soc[k], self._stored_term(b, k), dt_h, n)
 
         @mdl.Constraint()
         def initial_soc(b):

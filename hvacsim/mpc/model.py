@@ -958,17 +958,19 @@ def expanded_plan(
 def _soc_within_stages(st: Structure, grid: StageGrid, soc: np.ndarray) -> np.ndarray:
     """Return the SOC at each plant step of a window whose stages hold the battery's power.
 
-    Within a stage of n steps SOC_j = (1 − ν)ʲ SOC_k + Σ_{i<j} (1 − ν)ⁱ r, r the stored
-    energy per step that takes SOC_k to the stage's end SOC_{k+1}.
+    Within a stage the battery's own update over j of its steps
+    (:meth:`hvacsim.components.battery.Battery.soc_after`), with the stored power that
+    takes the stage's start SOC to its end SOC.
     """
-    if st.battery is None:
+    bat = st.battery
+    if bat is None:
         return np.full(grid.horizon_steps + 1, np.nan)
-    keep = 1.0 - st.battery.decay_per_step
+    dt_h = st.dt_h
     out = np.empty(grid.horizon_steps + 1)
     out[0] = soc[0]
     for k, (start, n) in enumerate(zip(grid.starts, grid.lengths, strict=True)):
-        powers = keep ** np.arange(n + 1)
-        series = np.concatenate([[0.0], np.cumsum(powers[:-1])])  # Σ_{i<j} keepⁱ, j = 0…n
-        rate = (soc[k + 1] - powers[n] * soc[k]) / series[n]
-        out[start + 1 : start + n + 1] = powers[1:] * soc[k] + series[1:] * rate
+        stored_kw = (soc[k + 1] - bat.soc_after(soc[k], 0.0, dt_h, n)) / bat.soc_after(
+            0.0, 1.0, dt_h, n
+        )
+        out[start + 1 : start + n + 1] = bat.soc_after(soc[k], stored_kw, dt_h, np.arange(1, n + 1))
     return out

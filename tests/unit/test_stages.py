@@ -126,3 +126,26 @@ def test_a_pruned_stage_model_drops_what_the_one_step_pruning_would():
     assert small.any() and (~small).any()
     np.testing.assert_array_equal(kept.a[small], 0.0)
     np.testing.assert_array_equal(kept.a[~small], exact.a[~small])
+
+
+@pytest.mark.parametrize("decay", [0.0, 0.01])
+def test_the_battery_over_a_stage_is_its_steps_one_after_the_other(decay):
+    from hvacsim.components.battery import PaperBattery
+
+    bat = PaperBattery(
+        capacity_kwh=6.0,
+        soc_initial=0.5,
+        charge_max_kw=3.0,
+        discharge_max_kw=3.0,
+        efficiency=0.9,
+        decay_per_step=decay,
+    )
+    soc, stored, dt_h = 0.4, 1.7, 0.25
+    by_step = [soc]
+    for _ in range(5):
+        by_step.append(bat.soc_after(by_step[-1], stored, dt_h))
+    for n in range(1, 6):
+        assert bat.soc_after(soc, stored, dt_h, n) == pytest.approx(by_step[n], abs=1e-14)
+    np.testing.assert_allclose(
+        bat.soc_after(soc, stored, dt_h, np.arange(1, 6)), by_step[1:], rtol=0, atol=1e-14
+    )
