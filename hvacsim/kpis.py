@@ -82,6 +82,17 @@ def require_finite(trace: pd.DataFrame, columns: list[str] | tuple[str, ...]) ->
             )
 
 
+def band_violation_k(temps_c: Any, temp_min_c: Any, temp_max_c: Any) -> np.ndarray:
+    """Return how far each temperature lies outside its comfort band [K].
+
+    0 inside the band and where a limit is NaN (no limit); the lower and upper limits
+    broadcast against the temperatures.
+    """
+    return np.maximum(np.nan_to_num(temp_min_c - temps_c, nan=0.0), 0.0) + np.maximum(
+        np.nan_to_num(temps_c - temp_max_c, nan=0.0), 0.0
+    )
+
+
 def billing_periods(times: pd.DatetimeIndex, billing_period: str) -> np.ndarray:
     """Return the billing period of each time, the window of the demand charge.
 

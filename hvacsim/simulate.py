@@ -17,7 +17,7 @@ import pandas as pd
 from hvacsim.components.heat_pump import HeatPumps
 from hvacsim.controllers import Controller, make_controller
 from hvacsim.errors import HvacsimError
-from hvacsim.kpis import billing_periods
+from hvacsim.kpis import band_violation_k, billing_periods
 from hvacsim.physics import rc_network
 from hvacsim.plants import Plant, make_plant
 from hvacsim.profiles import DISTURBANCE_COLUMNS, Profiles, build_profiles
@@ -201,9 +201,7 @@ class ClosedLoop:
         price = float(p.price_per_kwh[k])
         rooms = now.room_temps_c
         lo, hi = p.temp_min_c[k], p.temp_max_c[k]
-        viol = np.maximum(np.nan_to_num(lo - rooms, nan=0.0), 0.0) + np.maximum(
-            np.nan_to_num(rooms - hi, nan=0.0), 0.0
-        )
+        viol = band_violation_k(rooms, lo, hi)
         rec = StepRecord(
             step=k,
             measurement=now,

@@ -34,6 +34,7 @@ import numpy as np
 import pyomo.environ as pyo
 from pyomo.core.expr.numeric_expr import LinearExpression
 
+from hvacsim.kpis import band_violation_k
 from hvacsim.mpc.stages import StageGrid, stage_model
 from hvacsim.physics import rc_network
 from hvacsim.system import Plan, StepData, Structure
@@ -935,11 +936,10 @@ def expanded_plan(
         temps[j + 1] = rc_network.step_state(
             th, temps[j], v[j], d[j], None if heat is None else heat[j]
         )
-    rooms = temps[1:, th.zone_index]
-    lo = np.asarray(data.temp_min_c, dtype=float)
-    hi = np.asarray(data.temp_max_c, dtype=float)
-    violation = np.nan_to_num(np.maximum(0.0, lo - rooms)) + np.nan_to_num(
-        np.maximum(0.0, rooms - hi)
+    violation = band_violation_k(
+        temps[1:, th.zone_index],
+        np.asarray(data.temp_min_c, dtype=float),
+        np.asarray(data.temp_max_c, dtype=float),
     )
     held: dict[str, Any] = {
         f: grid.held(getattr(coarse, f))
