@@ -460,6 +460,19 @@ class CasadiEMPC(_NoResume):
         """Return the number of NLPs built so far (1, or one per alignment built)."""
         return 1 if self.st.stages is None else len(self._phases)
 
+    @classmethod
+    def twin_of(cls, ctrl) -> CasadiEMPC:
+        """The same problem as hvacsim's NL-EMPC ``ctrl``: its prediction structure,
+        estimator and Ipopt options (cold ones too), warm-started with shifted
+        multipliers."""
+        return cls(
+            ctrl.base,
+            options=dict(ctrl.solver.options),
+            warm="duals",
+            estimator=ctrl.estimator,
+            cold_options=dict(ctrl.solver.cold_options),
+        )
+
     def build_alignments(self) -> None:
         """Build the NLP of every alignment of a multi-rate window now, not at first use.
 

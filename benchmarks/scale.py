@@ -88,13 +88,7 @@ def closed_loop(sc, peer: bool) -> dict:
     ctrl = loop.controller
     if peer:
         # the same problem: hvacsim's prediction structure, estimator and Ipopt options
-        loop.controller = CasadiEMPC(
-            ctrl.base,
-            options=dict(ctrl.solver.options),
-            warm="duals",
-            estimator=ctrl.estimator,
-            cold_options=dict(ctrl.solver.cold_options),
-        )
+        loop.controller = CasadiEMPC.twin_of(ctrl)
         # a multi-rate window's NLP of every alignment, as the single-rate one, in the
         # setup (hvacsim builds each alignment's model at its first step)
         loop.controller.build_alignments()

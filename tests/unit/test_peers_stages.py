@@ -43,13 +43,7 @@ def _run(peer: bool) -> list:
     loop = ClosedLoop(sc)
     ctrl = loop.controller
     if peer:  # as benchmarks/scale.py's closed_loop
-        loop.controller = CasadiEMPC(
-            ctrl.base,
-            options=dict(ctrl.solver.options),
-            warm="duals",
-            estimator=ctrl.estimator,
-            cold_options=dict(ctrl.solver.cold_options),
-        )
+        loop.controller = CasadiEMPC.twin_of(ctrl)
     out = []
     while loop.k < loop.n_steps:
         out.append(loop.advance().decision)
